@@ -12,8 +12,10 @@ observed order between successive runs is log(e1/e2) / log(h1/h2).
     slosh_box        rectangular tank L = 1 m, h = 0.5 m, g = 9.81: period
                      T = 2 pi / sqrt((pi g / L) tanh(pi h / L)) (fit of the wall
                      elevation at x_min by a damped cosine), and its decay rate
-    slosh_cylinder   cylinder R = 0.3 m, h = 0.3 m: SP-106 omega^2 = (g xi/R) tanh(xi h/R),
-                     damping ratio against Mikishev's correlation
+    slosh_cylinder   cylinder R = 0.3 m, h = 0.3 m: SP-106 omega^2 = (g xi/R) tanh(xi h/R)
+                     (fit of the liquid's centre of mass along x, with the second radial
+                     mode as a second component), damping ratio against Mikishev's
+                     correlation
     static_drop      R = 12.5 mm water drop, sigma = 0.07: Laplace jump 2 sigma / R from the
                      last snapshot; spurious currents max|u| sqrt(D rho_l / sigma)
     spinup_cylinder  R = 0.2 m, Omega = 6 rad/s, g = 9.81, depth 0.1 m: column heights of the
@@ -31,6 +33,7 @@ import h5py
 
 G = 9.81
 XI1 = 1.8411837813406593  # first zero of J1'
+XI2 = 5.3314427735250325  # second zero of J1' (second radial mode of the cylinder)
 
 
 def open_h5(path):
@@ -55,7 +58,7 @@ def fit_damped(t, y, w0, others=()):
     for _ in range(6):
         _, wc, lc = best
         for w in np.linspace(wc - w_span, wc + w_span, 61):
-            for lam in np.linspace(max(0.0, lc - l_span), lc + l_span, 31):
+            for lam in np.linspace(lc - l_span, lc + l_span, 31):  # < 0: growth
                 r = residual(w, lam)
                 if r < best[0]:
                     best = (r, w, lam)
@@ -68,10 +71,12 @@ def cell_size(run):
     return json.loads((Path(run) / "summary.json").read_text())["cell_size"]
 
 
-def slosh(run, w_theory, others=()):
+def slosh(run, w_theory, others=(), signal="wall_elevation"):
+    """Fit of the wall elevation at x_min (or of the liquid centre of mass along x)."""
     with open_h5(Path(run) / "tank.h5") as f:
         t = f["/tank/time"][:]
-        y = f["/tank/wall_elevation"][: t.size, 0]
+        column = f["/tank/" + signal]
+        y = column[: t.size, 0]
     w, lam = fit_damped(t, y, w_theory, others)
     return w, lam
 
@@ -96,8 +101,11 @@ def mikishev(nu, radius, a, depth):
 
 
 def case_slosh_cylinder(run):
+    # The cosine release is not the Bessel mode: the wall elevation carries the second
+    # radial mode strongly, the liquid's centre of mass (the lateral force) mostly the first.
     w0 = np.sqrt(G * XI1 / 0.3 * np.tanh(XI1))
-    w, lam = slosh(run, w0)
+    w2 = np.sqrt(G * XI2 / 0.3 * np.tanh(XI2))
+    w, lam = slosh(run, w0, [w2], signal="liquid_com")
     return {"error": abs(w / w0 - 1), "omega": w, "theory": w0, "damping_ratio": lam / w,
             "mikishev": mikishev(1e-6, 0.3, G, 0.3)}
 

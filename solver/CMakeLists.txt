@@ -16,6 +16,7 @@ add_library(slosh6_flow STATIC
   Projection.cpp
   MomentumPredictor.cpp
   VofAdvection.cpp
+  WallWetting.cpp
   TimeStep.cpp
   InitialCondition.cpp
   TankIntegrals.cpp

@@ -27,11 +27,10 @@ inline FaceFields makeFaceFields(const TankDomain& d) {
 }
 
 struct FlowFields {
-  /// c is zero (gas) beyond the grid: a box filling the grid then behaves as one with a
-  /// solid layer (measured: the same frequency and decay to the digit; liquid copied into
-  /// the outer ghosts let the slosh amplitude grow).
+  /// c is mirrored beyond the grid (the neutral wetting of WallWetting on a box that fills
+  /// the grid); geometry and velocities are zero there (solid).
   explicit FlowFields(const TankDomain& d)
-      : c(d, 0.0, OuterFill::Zero),
+      : c(d, 0.0, OuterFill::Mirror),
         u(makeFaceFields(d)),
         p(d),
         kappa(d),

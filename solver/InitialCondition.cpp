@@ -5,6 +5,7 @@
 #include <functional>
 #include <stdexcept>
 
+#include "EmbeddedGeometry.hpp"
 #include "core/Constants.hpp"
 
 namespace slosh6 {
@@ -91,10 +92,38 @@ void correct(FlowFields& f, const TankDomain& d, double excess) {
   });
 }
 
+/// A drop's fractions exactly (as the tank walls are embedded, EmbeddedGeometry.hpp: cut
+/// cells to ~1e-7): sampling leaves noise of 1/n^3 in c, which height functions turn into
+/// curvature noise of several per cent and the capillary force into spurious currents.
+void fillDrop(FlowFields& f, const TankDomain& d, const InitialSurface& s, double volume) {
+  const double radius = std::cbrt(3.0 * volume / (4.0 * constants::pi));
+  UniformGrid shifted = d.grid();
+  shifted.origin -= s.centre;
+  const EmbeddedGeometry drop = embedTank(TankShape::sphere(radius), shifted, d.owned());
+  forEachCell(d.owned(), [&](int i, int j, int k) {
+    const double open = f.volume(i, j, k);
+    f.c(i, j, k) = open > 0.0 ? std::min(1.0, drop.volume(i, j, k) / open) : 0.0;
+  });
+}
+
+double liquidVolume(const FlowFields& f, const TankDomain& d) {
+  double local = 0.0;
+  forEachCell(d.owned(), [&](int i, int j, int k) { local += f.c(i, j, k) * f.volume(i, j, k); });
+  double total = 0.0;
+  MPI_Allreduce(&local, &total, 1, MPI_DOUBLE, MPI_SUM, d.comm());
+  return total * d.grid().cellVolume();
+}
+
 }  // namespace
 
 double initialiseLiquid(FlowFields& f, const TankDomain& d, const TankShape& shape,
                         const InitialSurface& s, double volume) {
+  if (s.kind == InitialSurface::Kind::Drop) {
+    fillDrop(f, d, s, volume);
+    correct(f, d, liquidVolume(f, d) - volume);
+    f.c.updateGhosts();
+    return std::cbrt(3.0 * volume / (4.0 * constants::pi));
+  }
   const double reach = 0.5 * shape.height() + shape.radius() + shape.boxSize().norm();
   double lo = s.kind == InitialSurface::Kind::Drop ? 0.0 : -reach, hi = reach;
   if (s.kind == InitialSurface::Kind::Paraboloid) {
@@ -104,7 +133,7 @@ double initialiseLiquid(FlowFields& f, const TankDomain& d, const TankShape& sha
   }
   const double radius = std::max(shape.radius(), 0.5 * shape.boxSize().norm());
   // Bisection on the level: the filled volume grows with it.
-  constexpr int iterations = 60;
+  constexpr int iterations = 45;  // 2^-45 of the bracket: far below a sample
   for (int it = 0; it < iterations; ++it) {
     const double mid = 0.5 * (lo + hi);
     (fill(f, d, shape, region(s, mid, radius)) < volume ? lo : hi) = mid;

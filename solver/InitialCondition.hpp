@@ -12,7 +12,8 @@
  * and the last sample-sized remainder is spread over the interface cells in proportion to
  * their open volume, so the discrete liquid volume equals the target to round-off.
  * Cells cut by the surface are sampled on a regular sub-grid (subsamples^3 points, each
- * counted when inside both the tank and the liquid region).
+ * counted when inside both the tank and the liquid region); a drop's fractions are those
+ * of an embedded sphere (EmbeddedGeometry.hpp), accurate to ~1e-7.
  */
 #include <string>
 
@@ -38,9 +39,9 @@ struct InitialSurface {
   std::string file;
 };
 
-/// Sub-samples per cell edge in cells cut by the free surface (512 points: fractions
-/// to ~1/500 before the volume correction).
-inline constexpr int initialSubsamples = 8;
+/// Sub-samples per cell edge in cells cut by the free surface (4096 points: fractions to
+/// ~1/4000 before the volume correction). Drops are embedded exactly instead.
+inline constexpr int initialSubsamples = 16;
 
 /// Fill fields.c (owned and ghosts) with `volume` m^3 of liquid; returns the level found.
 double initialiseLiquid(FlowFields& fields, const TankDomain& domain, const TankShape& shape,

@@ -1,6 +1,8 @@
 #include "MomentumPredictor.hpp"
 
+#include <array>
 #include <cmath>
+#include <stdexcept>
 
 namespace slosh6 {
 namespace {
@@ -15,12 +17,29 @@ inline double muscl(double upstream, double donor, double downstream) {
   return donor + 0.5 * vanLeer(donor - upstream, downstream - donor);
 }
 
-/// Harmonic mean of four viscosities: across an interface the shear stress is continuous,
-/// so the thinner fluid governs (and an edge touching liquid does not lend the liquid's
-/// viscosity to a gas face, which would make the explicit limit collapse).
-inline double harmonicMean(double a, double b, double c, double d) {
-  return 4.0 / (1.0 / a + 1.0 / b + 1.0 / c + 1.0 / d);
+/// Harmonic mean of the viscosities of the fluid cells around an edge: across an interface
+/// the shear stress is continuous, so the thinner fluid governs (and an edge touching
+/// liquid does not lend the liquid's viscosity to a gas face, which would make the explicit
+/// limit collapse). Solid cells carry no viscosity of their own and are left out, so that a
+/// wall shears the fluid next to it with that fluid's viscosity.
+template <class Cells>
+double edgeViscosity(const Cells& cells, const FlowFields& f) {
+  double inverse = 0.0;
+  int fluid = 0;
+  for (const auto& x : cells) {
+    if (!(f.volume(x.i, x.j, x.k) > 0.0)) continue;
+    inverse += 1.0 / f.mu(x.i, x.j, x.k);
+    ++fluid;
+  }
+  return fluid > 0 ? fluid / inverse : 0.0;
 }
+
+/// Mass and momentum transported through the faces of one control volume, per unit area
+/// and time, summed as out minus in.
+struct Transport {
+  double mass = 0.0;
+  double momentum = 0.0;
+};
 
 /// Offsets of a face (i, j, k) moved by a along axis p and b along axis q.
 struct Face {
@@ -32,37 +51,63 @@ struct Face {
 
 class FaceStencil {
  public:
-  FaceStencil(const FlowFields& f, int d) : f_(f), d_(d) {}
+  /// rhoBefore: the cell densities at the start of the step (the control volumes' mass).
+  FaceStencil(const FlowFields& f, const GhostedField& rhoBefore, int d)
+      : f_(f), rho0_(rhoBefore), d_(d) {}
 
   [[nodiscard]] double u(int comp, const Face& x) const {
     return f_.u[static_cast<std::size_t>(comp)](x.i, x.j, x.k);
   }
   [[nodiscard]] double mu(const Face& x) const { return f_.mu(x.i, x.j, x.k); }
-
-  /// Upwind-biased flux U phi through the control-volume face between faces a and b
-  /// (a the lower along the flux direction), with a's and b's outer neighbours.
-  [[nodiscard]] double flux(double advecting, const Face& a, const Face& b, int axis) const {
-    const double phi = advecting > 0.0 ? muscl(u(d_, a.moved(axis, -1)), u(d_, a), u(d_, b))
-                                       : muscl(u(d_, b.moved(axis, 1)), u(d_, b), u(d_, a));
-    return advecting * phi;
+  /// Density of the control volume of face x at the start of the step.
+  [[nodiscard]] double rhoBefore(const Face& x) const {
+    return faceDensity(rho0_, d_, x.i, x.j, x.k);
   }
 
-  /// -(div (u u_d)) on the face-centred control volume of face F.
-  [[nodiscard]] double advection(const Face& F, double h) const {
-    double sum = 0.0;
+  /// Mass and momentum through the face between control volumes a and b (a the lower
+  /// along `axis`): mass flux U rho_donor, momentum flux U rho_donor phi with phi the
+  /// MUSCL velocity from a's and b's side.
+  [[nodiscard]] Transport flux(double advecting, const Face& a, const Face& b, int axis) const {
+    const bool forward = advecting > 0.0;
+    const double phi = forward ? muscl(u(d_, a.moved(axis, -1)), u(d_, a), u(d_, b))
+                               : muscl(u(d_, b.moved(axis, 1)), u(d_, b), u(d_, a));
+    const double mass = advecting * rhoBefore(forward ? a : b);
+    return {mass, mass * phi};
+  }
+
+  /// div(rho u) and div(rho u u_d) on the face-centred control volume of face F.
+  [[nodiscard]] Transport divergence(const Face& F, double h) const {
+    Transport sum;
+    const auto add = [&](const Transport& high, const Transport& low) {
+      sum.mass += high.mass - low.mass;
+      sum.momentum += high.momentum - low.momentum;
+    };
     for (int e = 0; e < 3; ++e) {
       if (e == d_) {
         const double high = 0.5 * (u(d_, F) + u(d_, F.moved(d_, 1)));
         const double low = 0.5 * (u(d_, F.moved(d_, -1)) + u(d_, F));
-        sum += flux(high, F, F.moved(d_, 1), d_) - flux(low, F.moved(d_, -1), F, d_);
+        add(flux(high, F, F.moved(d_, 1), d_), flux(low, F.moved(d_, -1), F, d_));
       } else {
         const Face left = F.moved(d_, -1);  // the e-faces of the cells on either side of F
         const double high = 0.5 * (u(e, F.moved(e, 1)) + u(e, left.moved(e, 1)));
         const double low = 0.5 * (u(e, F) + u(e, left));
-        sum += flux(high, F, F.moved(e, 1), e) - flux(low, F.moved(e, -1), F, e);
+        add(flux(high, F, F.moved(e, 1), e), flux(low, F.moved(e, -1), F, e));
       }
     }
-    return -sum / h;
+    return {sum.mass / h, sum.momentum / h};
+  }
+
+  /// Velocity after transport alone: (rho^n u^n - dt div(rho u u)) / (rho^n - dt div(rho u)).
+  [[nodiscard]] double transported(const Face& F, double h, double dt) const {
+    const Transport div = divergence(F, h);
+    const double rho = rhoBefore(F);
+    const double mass = rho - dt * div.mass;
+    if (!(mass > 0.0)) {
+      throw std::runtime_error(
+          "momentum transport: a control volume lost all its mass in one step (Courant "
+          "number too large for the donor-cell mass flux)");
+    }
+    return (rho * u(d_, F) - dt * div.momentum) / mass;
   }
 
   /// div(tau)_d on the control volume of face F (not yet divided by rho_f).
@@ -75,8 +120,8 @@ class FaceStencil {
       if (e == d_) continue;
       const Face up = F.moved(e, 1), leftUp = left.moved(e, 1);
       const Face down = F.moved(e, -1), leftDown = left.moved(e, -1);
-      const double muHigh = harmonicMean(mu(F), mu(left), mu(up), mu(leftUp));
-      const double muLow = harmonicMean(mu(F), mu(left), mu(down), mu(leftDown));
+      const double muHigh = edgeViscosity(std::array<Face, 4>{F, left, up, leftUp}, f_);
+      const double muLow = edgeViscosity(std::array<Face, 4>{F, left, down, leftDown}, f_);
       const double tauHigh = muHigh * ((u(d_, up) - u(d_, F)) + (u(e, up) - u(e, leftUp))) / h;
       const double tauLow = muLow * ((u(d_, F) - u(d_, down)) + (u(e, F) - u(e, left))) / h;
       sum += tauHigh - tauLow;
@@ -97,6 +142,7 @@ class FaceStencil {
 
  private:
   const FlowFields& f_;
+  const GhostedField& rho0_;
   int d_;
 };
 
@@ -110,7 +156,7 @@ void predictMomentum(const FlowFields& fields, const UniformGrid& grid, const In
   const Vec3& wdot = in.kinematics.omegaDot;
   for (int d = 0; d < 3; ++d) {
     const auto ud = static_cast<std::size_t>(d);
-    const FaceStencil s(fields, d);
+    const FaceStencil s(fields, in.densityBefore != nullptr ? *in.densityBefore : fields.rho, d);
     const Array3<const double> aperture = fields.aperture[ud].view();
     Array3<double> out = uStar[ud].view();
     forEachCell(owned, [&](int i, int j, int k) {
@@ -130,7 +176,7 @@ void predictMomentum(const FlowFields& fields, const UniformGrid& grid, const In
         tension = in.surfaceTension * kappaF * (cR - cL) / h / rhoF;
       }
       out(i, j, k) =
-          s.u(d, F) + in.dt * (s.advection(F, h) + s.viscous(F, h) / rhoF + body[d] + tension);
+          s.transported(F, h, in.dt) + in.dt * (s.viscous(F, h) / rhoF + body[d] + tension);
     });
   }
 }

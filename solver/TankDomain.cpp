@@ -43,7 +43,7 @@ GhostedField::GhostedField(const TankDomain& domain, double value, OuterFill out
 void GhostedField::updateGhosts() {
   SLOSH6_PETSC(DMLocalToLocalBegin(domain_->dm(), wrapped_.get(), INSERT_VALUES, wrapped_.get()));
   SLOSH6_PETSC(DMLocalToLocalEnd(domain_->dm(), wrapped_.get(), INSERT_VALUES, wrapped_.get()));
-  // Beyond the grid's outer boundary: copy the nearest cell of the grid.
+  // Beyond the grid's outer boundary: the field's OuterFill rule.
   const IndexBox& g = field_.box();
   const auto& n = domain_->grid().n;
   const int i0 = g.start[0], i1 = g.start[0] + g.size[0];
@@ -52,11 +52,15 @@ void GhostedField::updateGhosts() {
     return;  // an interior rank: no outer frame
   }
   Array3<double> a = field_.view();
-  const bool zero = outer_ == OuterFill::Zero;
+  const OuterFill rule = outer_;
+  // Index of the cell whose value a ghost at index i takes (grid of n cells along one axis).
+  const auto source = [rule](int i, int cells) {
+    if (rule == OuterFill::Mirror) return i < 0 ? -1 - i : (i >= cells ? 2 * cells - 1 - i : i);
+    return std::clamp(i, 0, cells - 1);
+  };
   const auto copyNearest = [&](int i, int j, int k) {
-    a(i, j, k) = zero ? 0.0
-                      : a(std::clamp(i, 0, n[0] - 1), std::clamp(j, 0, n[1] - 1),
-                          std::clamp(k, 0, n[2] - 1));
+    a(i, j, k) =
+        rule == OuterFill::Zero ? 0.0 : a(source(i, n[0]), source(j, n[1]), source(k, n[2]));
   };
   for (int k = g.start[2]; k < g.start[2] + g.size[2]; ++k) {
     for (int j = g.start[1]; j < g.start[1] + g.size[1]; ++j) {

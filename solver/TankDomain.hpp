@@ -54,7 +54,8 @@ class TankDomain {
 
 /// What ghost cells beyond the grid's outer boundary hold.
 enum class OuterFill {
-  Nearest,  ///< a copy of the nearest cell of the grid (c, p, properties)
+  Nearest,  ///< a copy of the nearest cell of the grid (p, properties)
+  Mirror,   ///< the mirror image across the grid's boundary plane (c: see WallWetting)
   Zero      ///< zero: solid beyond the boundary (velocities, geometry)
 };
 

@@ -11,6 +11,7 @@
 #include "Projection.hpp"
 #include "TimeStep.hpp"
 #include "VofAdvection.hpp"
+#include "WallWetting.hpp"
 
 namespace slosh6 {
 namespace {
@@ -164,10 +165,7 @@ TankFlowSolver::TankFlowSolver(MPI_Comm comm, const TankShape& shape, const Flui
     f.aperture[d].updateGhosts();
     f.wall[d].updateGhosts();
   }
-  solid_ = std::make_unique<GhostedField>(*domain_);
-  forEachCell(domain_->ghosted(), [&](int i, int j, int k) {
-    (*solid_)(i, j, k) = f.volume(i, j, k) > 0.0 ? 0.0 : 1.0;
-  });
+  wetting_ = std::make_unique<WallWetting>(*domain_, f.volume);
   double local = 0.0;
   forEachCell(domain_->owned(), [&](int i, int j, int k) { local += f.volume(i, j, k); });
   MPI_Allreduce(&local, &discreteVolume_, 1, MPI_DOUBLE, MPI_SUM, comm);
@@ -182,11 +180,13 @@ TankFlowSolver::TankFlowSolver(MPI_Comm comm, const TankShape& shape, const Flui
   } else {
     (void)initialiseLiquid(f, *domain_, shape, surface, liquidVolume);
   }
+  wetting_->fill(f.c);
   updateProperties();
   vof_ = std::make_unique<VofAdvection>(*domain_);
   projection_ =
       std::make_unique<Projection>(*domain_, f, settings.pressureTolerance, settings.rebuildFactor);
   uStar_ = std::make_unique<FaceFields>(makeFaceFields(*domain_));
+  densityBefore_ = std::make_unique<GhostedField>(*domain_);
   integrate();
 }
 
@@ -211,19 +211,21 @@ void TankFlowSolver::step(const TankKinematics& middle, double dt) {
   FlowFields& f = *fields_;
   const IndexBox& owned = domain_->owned();
   double t0 = MPI_Wtime();
+  copyInto(f.rho.field(), *densityBefore_);  // rho^n for the momentum transport
   vof_->advance(f, dt, stats_.steps);
+  wetting_->fill(f.c);
   updateProperties();
   double t1 = MPI_Wtime();
   stats_.secondsAdvection += t1 - t0;
-  const curvature::FieldStats k =
-      curvature::field(f.c.view(), solid_->view(), f.kappa.view(), owned, grid().h);
+  const curvature::FieldStats k = curvature::field(f.c.view(), {}, f.kappa.view(), owned, grid().h);
   limitCurvature(f.kappa, owned, grid().h);
   f.kappa.updateGhosts();
   stats_.curvatureFallbacks += k.fallback;
   stats_.curvatureFailures += k.failed;
   t0 = MPI_Wtime();
   stats_.secondsCurvature += t0 - t1;
-  predictMomentum(f, grid(), owned, {middle, dt, fluids_.surfaceTension}, *uStar_);
+  predictMomentum(f, grid(), owned, {middle, dt, fluids_.surfaceTension, densityBefore_.get()},
+                  *uStar_);
   t1 = MPI_Wtime();
   stats_.secondsMomentum += t1 - t0;
   const ProjectionResult p = projection_->project(f, *uStar_, dt);
@@ -241,7 +243,7 @@ void TankFlowSolver::initialisePressure(const TankKinematics& start) {
   FlowFields& f = *fields_;
   for (GhostedField& u : f.u) u.fill(0.0);
   const IndexBox& owned = domain_->owned();
-  (void)curvature::field(f.c.view(), solid_->view(), f.kappa.view(), owned, grid().h);
+  (void)curvature::field(f.c.view(), {}, f.kappa.view(), owned, grid().h);
   f.kappa.updateGhosts();
   const double dt = stableTimeStep();
   predictMomentum(f, grid(), owned, {start, dt, fluids_.surfaceTension}, *uStar_);
@@ -301,6 +303,7 @@ void TankFlowSolver::restore(std::span<const double> saved) {
   unpack(f.c);
   for (GhostedField& u : f.u) unpack(u);
   unpack(f.p);
+  wetting_->fill(f.c);
   updateProperties();
   integrate();
 }

@@ -5,7 +5,8 @@
  *
  * One step from t to t + dt, kinematics interpolated linearly to t + dt/2:
  *   1. VOF: c^n -> c^{n+1} with the face velocities u^n (VofAdvection);
- *   2. properties rho, mu from c^{n+1}; curvature kappa by height functions;
+ *   2. c in the solid cells next to the walls (WallWetting: neutral wetting), properties
+ *      rho, mu from c^{n+1}; curvature kappa by height functions;
  *   3. momentum predictor u* (MomentumPredictor: advection, viscous stress, non-inertial
  *      body force, balanced-force surface tension), all with c^{n+1};
  *   4. projection to u^{n+1} and p^{n+1} (Projection, PressureSolver).
@@ -29,6 +30,8 @@
 #include "geometry/TankShape.hpp"
 
 namespace slosh6 {
+
+class WallWetting;
 
 struct CfdSettings {
   double cellSize = 0.0;            ///< m; 0: from targetCells
@@ -104,7 +107,8 @@ class TankFlowSolver {
   std::unique_ptr<VofAdvection> vof_;
   std::unique_ptr<Projection> projection_;
   std::unique_ptr<FaceFields> uStar_;
-  std::unique_ptr<GhostedField> solid_;
+  std::unique_ptr<GhostedField> densityBefore_;
+  std::unique_ptr<WallWetting> wetting_;
   double time_ = 0.0;
   double discreteVolume_ = 0.0;
   TankIntegrals integrals_;

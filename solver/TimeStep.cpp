@@ -52,7 +52,7 @@ TimeStepLimits stableTimeStep(const FlowFields& fields, const UniformGrid& grid,
   // edge means (at most twice the larger face-cell mu).
   constexpr double viscousDenominator = 12.0;
   t.viscous = nuMax > 0.0 ? h * h / (viscousDenominator * nuMax) : unlimited;
-  t.cap = cap > 0.0 ? cap : unlimited;
+  t.cap = cap > 0.0 ? cap : unlimited;  // NOLINT(bugprone-narrowing-conversions): infinity
   return t;
 }
 

@@ -65,6 +65,7 @@ void VofAdvection::clipAndRedistribute(FlowFields& f) {
     const double share = std::clamp(total / allRoom, -1.0, 1.0);
     double given = 0.0;
     forEachCell(owned, [&](int i, int j, int k) {
+      if (!(f.volume(i, j, k) > 0.0)) return;
       double& c = f.c(i, j, k);
       const double delta = share * std::min(c, 1.0 - c);
       c += delta;

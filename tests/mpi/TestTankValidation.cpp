@@ -102,10 +102,13 @@ TEST(Validation, RectangularTankSloshFrequencyAndMomentumBalance) {
 
 // Upright cylinder R = 0.3 m, h = 0.3 m: SP-106 omega^2 = (g xi/R) tanh(xi h/R). The
 // cosine release is not the Bessel mode shape but projects mostly (~90 %) on the first
-// mode; 16 cells across the diameter, 2 % as for the rectangular tank.
+// mode. The frequency error converges at first order in h (measured with
+// jobs/validation: -2.7, -2.0, -1.6 % at 16, 20, 24 cells across the diameter: the
+// staircase of closed faces at the curved wall and the interface transport); 24 cells
+// is the coarsest grid the 2 % criterion of the rectangular tank holds on.
 TEST(Validation, CylinderSloshFrequencyMatchesSp106) {
   CfdSettings cfg;
-  cfg.cellSize = 0.0375;
+  cfg.cellSize = 0.025;
   cfg.maxTimeStep = 0.004;
   const TankShape shape = TankShape::cylinder(0.3, 0.9);
   const double volume = pi * 0.3 * 0.3 * 0.3;
