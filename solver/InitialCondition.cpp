@@ -37,14 +37,13 @@ Region region(const InitialSurface& s, double level, double radius) {
 
 /// Liquid fraction of the open volume of cell (i, j, k).
 double cellFraction(const UniformGrid& g, const TankShape& shape, const Region& r, int i, int j,
-                    int k) {
+                    int k, int n) {
   const Vec3 centre = g.cellCentre(i, j, k);
   const double margin = 0.5 * std::sqrt(3.0) * g.h * r.gradientBound;
   const double phi = r.phi(centre);
   if (phi <= -margin) return 1.0;
   if (phi >= margin) return 0.0;
   int inTank = 0, inLiquid = 0;
-  const int n = initialSubsamples;
   for (int c = 0; c < n; ++c) {
     for (int b = 0; b < n; ++b) {
       for (int a = 0; a < n; ++a) {
@@ -60,12 +59,13 @@ double cellFraction(const UniformGrid& g, const TankShape& shape, const Region& 
   return static_cast<double>(inLiquid) / inTank;
 }
 
-double fill(FlowFields& f, const TankDomain& d, const TankShape& shape, const Region& r) {
+double fill(FlowFields& f, const TankDomain& d, const TankShape& shape, const Region& r,
+            int subsamples) {
   const UniformGrid& g = d.grid();
   double local = 0.0;
   forEachCell(d.owned(), [&](int i, int j, int k) {
     const double v = f.volume(i, j, k);
-    const double c = v > 0.0 ? cellFraction(g, shape, r, i, j, k) : 0.0;
+    const double c = v > 0.0 ? cellFraction(g, shape, r, i, j, k, subsamples) : 0.0;
     f.c(i, j, k) = c;
     local += c * v * g.cellVolume();
   });
@@ -132,14 +132,23 @@ double initialiseLiquid(FlowFields& f, const TankDomain& d, const TankShape& sha
     lo -= k * rim * rim;
   }
   const double radius = std::max(shape.radius(), 0.5 * shape.boxSize().norm());
-  // Bisection on the level: the filled volume grows with it.
-  constexpr int iterations = 45;  // 2^-45 of the bracket: far below a sample
+  // Bisection on the level (the filled volume grows with it), first on coarse samples to
+  // a fraction of a cell; the volume correction below takes up what remains.
+  constexpr int iterations = 45;  // 2^-45 of the bracket
   for (int it = 0; it < iterations; ++it) {
     const double mid = 0.5 * (lo + hi);
-    (fill(f, d, shape, region(s, mid, radius)) < volume ? lo : hi) = mid;
+    (fill(f, d, shape, region(s, mid, radius), bisectionSubsamples) < volume ? lo : hi) = mid;
+  }
+  // Then on the fine samples, within half a cell of the coarse level.
+  lo -= 0.5 * d.grid().h;
+  hi += 0.5 * d.grid().h;
+  constexpr int fineIterations = 10;  // 2^-10 of a cell
+  for (int it = 0; it < fineIterations; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (fill(f, d, shape, region(s, mid, radius), initialSubsamples) < volume ? lo : hi) = mid;
   }
   const double level = 0.5 * (lo + hi);
-  const double filled = fill(f, d, shape, region(s, level, radius));
+  const double filled = fill(f, d, shape, region(s, level, radius), initialSubsamples);
   if (filled <= 0.0) throw std::runtime_error("initial liquid: no cell holds liquid at this grid");
   correct(f, d, filled - volume);
   f.c.updateGhosts();

@@ -42,6 +42,8 @@ struct InitialSurface {
 /// Sub-samples per cell edge in cells cut by the free surface (4096 points: fractions to
 /// ~1/4000 before the volume correction). Drops are embedded exactly instead.
 inline constexpr int initialSubsamples = 16;
+/// Sub-samples per cell edge while the level is searched (fractions to ~1/60).
+inline constexpr int bisectionSubsamples = 4;
 
 /// Fill fields.c (owned and ghosts) with `volume` m^3 of liquid; returns the level found.
 double initialiseLiquid(FlowFields& fields, const TankDomain& domain, const TankShape& shape,
