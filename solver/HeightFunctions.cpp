@@ -462,26 +462,37 @@ FieldStats field(const Array3<const double>& c, const Array3<const double>& soli
     direct(i, j, k) = atCell(c, solid, i, j, k, h);
   });
   FieldStats stats;
+  // Mean of the neighbours' results that pass `use`, over the 3x3x3 block.
+  const auto neighbourMean = [&](int i, int j, int k, auto use) -> std::optional<double> {
+    double sum = 0.0;
+    int count = 0;
+    forEachCell(IndexBox{{i - 1, j - 1, k - 1}, {3, 3, 3}}, [&](int a, int b, int e) {
+      if (flagged(a, b, e) != 0 && use(direct(a, b, e))) {
+        sum += direct(a, b, e).kappa;
+        ++count;
+      }
+    });
+    if (count == 0) return std::nullopt;
+    return sum / count;
+  };
+  const auto fromHeights = [](const Result& r) { return r.valid && r.fromHeights; };
+  const auto valid = [](const Result& r) { return r.valid; };
   forEachCell(interior, [&](int i, int j, int k) {
     double& out = kappa(i, j, k);
     out = 0.0;
     if (flagged(i, j, k) == 0) return;
     const Result& r = direct(i, j, k);
-    if (r.valid) {
+    if (fromHeights(r)) {
       out = r.kappa;
-      ++(r.fromHeights ? stats.heights : stats.fallback);
-      return;
-    }
-    double sum = 0.0;
-    int count = 0;
-    forEachCell(IndexBox{{i - 1, j - 1, k - 1}, {3, 3, 3}}, [&](int a, int b, int e) {
-      if (flagged(a, b, e) != 0 && direct(a, b, e).valid) {
-        sum += direct(a, b, e).kappa;
-        ++count;
-      }
-    });
-    if (count > 0) {
-      out = sum / count;
+      ++stats.heights;
+    } else if (const auto mean = neighbourMean(i, j, k, fromHeights)) {
+      out = *mean;
+      ++stats.averaged;
+    } else if (r.valid) {
+      out = r.kappa;
+      ++stats.fallback;
+    } else if (const auto any = neighbourMean(i, j, k, valid)) {
+      out = *any;
       ++stats.averaged;
     } else {
       ++stats.failed;

@@ -48,7 +48,14 @@
  *         normal, exact plane constant), weighted by their areas, in the frame with z along
  *         n; if that is rank deficient, the slope-free fit z = a0 x^2 + a1 y^2 + a2 x y + a5.
  *         First order at best; meant for under-resolved interfaces (< ~3 cells radius).
- *   5. Invalid if all of these fail; field() then averages the valid interface neighbours.
+ *   5. Invalid if all of these fail.
+ *   field() then takes, in this order (as Basilisk's curvature.h does): the cell's own
+ *   height-function curvature; the mean of the height-function curvatures of its 3x3x3
+ *   interface neighbours; its paraboloid fit; the mean of its neighbours' fits. Fits come
+ *   last because their errors are not restoring: a probe of a sphere of radius 8 cells
+ *   found d(kappa)/dc < 0 in fitted cells with c < 0.1, and with fits ahead of the
+ *   neighbour mean a static drop's spurious currents reached 1e-2 m/s in 0.05 s instead
+ *   of staying near 2e-4 m/s (8 cells per radius, 2 sigma/R = 11.2 Pa).
  *
  * Solid walls: cells with solid >= 1/2 stop columns (a column reaching one before its
  * full/empty end is inconsistent), carry no PLIC fragment and enter the normal estimate
@@ -85,7 +92,7 @@ Result atCell(const Array3<const double>& c, const Array3<const double>& solid, 
 struct FieldStats {
   long heights = 0;   ///< interface cells with curvature from the 3x3 height functions
   long fallback = 0;  ///< interface cells with curvature from a paraboloid fit
-  long averaged = 0;  ///< invalid cells given the average of valid interface neighbours
+  long averaged = 0;  ///< cells given the mean of their neighbours (heights, else fits)
   long failed = 0;    ///< invalid cells without a valid neighbour (kappa = 0)
 };
 

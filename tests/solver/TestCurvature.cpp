@@ -573,8 +573,9 @@ TEST(CurvatureSolid, ColumnsStopAtSolidCells) {
     }
     EXPECT_LT(std::abs(kappa(i, j, k)) * h, 1e-12);
   });
-  EXPECT_EQ(stats.heights + stats.fallback, 6 * 9);  // the fluid cells of row 3
-  EXPECT_EQ(stats.averaged + stats.failed, 0);
+  // The fluid cells of row 3: heights, or next to the wall the mean of the neighbours'.
+  EXPECT_EQ(stats.heights + stats.averaged, 6 * 9);
+  EXPECT_EQ(stats.fallback + stats.failed, 0);
 }
 
 TEST(CurvatureField, AveragesInvalidCellsAndCountsFailures) {
@@ -628,11 +629,11 @@ TEST(CurvatureField, DoesNotDependOnTheDecomposition) {
   EXPECT_EQ(whole.values(), split.values());
   EXPECT_EQ(all.heights, parts.heights);
   EXPECT_EQ(all.fallback, parts.fallback);
-  // And field() gives atCell's values where atCell is valid.
+  // And field() gives atCell's values where atCell has heights.
   forEachCell(b, [&](int i, int j, int k) {
     if (!(s.c(i, j, k) > kFieldTolerance && s.c(i, j, k) < 1.0 - kFieldTolerance)) return;
     const Result r = atCell(s.c.view(), kNoSolid, i, j, k, h);
-    if (r.valid) {
+    if (r.valid && r.fromHeights) {
       EXPECT_EQ(whole(i, j, k), r.kappa);
     }
   });
