@@ -129,10 +129,12 @@ def case_static_drop(run):
     h = cell_size(run)
     with open_h5(last_snapshot(run)) as f:
         p = f["p"][:]
+        fluid = f["solid"][:] < 0.5
         speed = np.sqrt(f["u_x"][:] ** 2 + f["u_y"][:] ** 2 + f["u_z"][:] ** 2)
     x, y, z = cell_centres(p.shape, h)
     r = np.sqrt(x ** 2 + y ** 2 + z ** 2)
-    jump = p[r < 0.5 * radius].mean() - p[r > 1.5 * radius].mean()
+    # Outside: the gas in the corners of the box (solid padding cells carry no pressure).
+    jump = p[r < 0.5 * radius].mean() - p[fluid & (r > 1.3 * radius)].mean()
     laplace = 2 * sigma / radius
     return {"error": abs(jump / laplace - 1), "jump": jump, "laplace": laplace,
             "spurious": speed.max() * np.sqrt(2 * radius * rho / sigma)}
