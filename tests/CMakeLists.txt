@@ -53,6 +53,7 @@ add_executable(slosh6_mpi_tests
   mpi/TestTankFlow.cpp
   mpi/TestTankValidation.cpp
   mpi/TestWallWetting.cpp
+  mpi/TestMomentumTransport.cpp
 )
 target_link_libraries(slosh6_mpi_tests PRIVATE slosh6_flow GTest::gtest slosh6_warnings)
 set(SLOSH6_MPI_ENV "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
