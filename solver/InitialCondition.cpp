@@ -26,10 +26,6 @@ Region region(const InitialSurface& s, double level, double radius) {
             },
             1.0 + std::abs(a) * k};
   }
-  if (s.kind == InitialSurface::Kind::Drop) {
-    const Vec3 c = s.centre;
-    return {[c, level](const Vec3& x) { return (x - c).norm() - level; }, 1.0};
-  }
   const double k = s.spinRate * s.spinRate / (2.0 * s.axialAcceleration);
   return {[k, level](const Vec3& x) { return x.z() - level - k * (x.x() * x.x() + x.y() * x.y()); },
           1.0 + 2.0 * k * radius};
@@ -92,23 +88,25 @@ void correct(FlowFields& f, const TankDomain& d, double excess) {
   });
 }
 
+double dropRadius(double volume) {
+  return std::cbrt(3.0 * volume / (4.0 * constants::pi));
+}
+
 /// A drop's fractions exactly (as the tank walls are embedded, EmbeddedGeometry.hpp: cut
 /// cells to ~1e-7): sampling leaves noise of 1/n^3 in c, which height functions turn into
 /// curvature noise of several per cent and the capillary force into spurious currents.
-void fillDrop(FlowFields& f, const TankDomain& d, const InitialSurface& s, double volume) {
-  const double radius = std::cbrt(3.0 * volume / (4.0 * constants::pi));
+/// Returns the liquid volume filled (m^3), as fill() does.
+double fillDrop(FlowFields& f, const TankDomain& d, const InitialSurface& s, double volume) {
   UniformGrid shifted = d.grid();
   shifted.origin -= s.centre;
-  const EmbeddedGeometry drop = embedTank(TankShape::sphere(radius), shifted, d.owned());
+  const EmbeddedGeometry drop =
+      embedTank(TankShape::sphere(dropRadius(volume)), shifted, d.owned());
+  double local = 0.0;
   forEachCell(d.owned(), [&](int i, int j, int k) {
     const double open = f.volume(i, j, k);
     f.c(i, j, k) = open > 0.0 ? std::min(1.0, drop.volume(i, j, k) / open) : 0.0;
+    local += f.c(i, j, k) * open;
   });
-}
-
-double liquidVolume(const FlowFields& f, const TankDomain& d) {
-  double local = 0.0;
-  forEachCell(d.owned(), [&](int i, int j, int k) { local += f.c(i, j, k) * f.volume(i, j, k); });
   double total = 0.0;
   MPI_Allreduce(&local, &total, 1, MPI_DOUBLE, MPI_SUM, d.comm());
   return total * d.grid().cellVolume();
@@ -119,13 +117,12 @@ double liquidVolume(const FlowFields& f, const TankDomain& d) {
 double initialiseLiquid(FlowFields& f, const TankDomain& d, const TankShape& shape,
                         const InitialSurface& s, double volume) {
   if (s.kind == InitialSurface::Kind::Drop) {
-    fillDrop(f, d, s, volume);
-    correct(f, d, liquidVolume(f, d) - volume);
+    correct(f, d, fillDrop(f, d, s, volume) - volume);
     f.c.updateGhosts();
-    return std::cbrt(3.0 * volume / (4.0 * constants::pi));
+    return dropRadius(volume);
   }
   const double reach = 0.5 * shape.height() + shape.radius() + shape.boxSize().norm();
-  double lo = s.kind == InitialSurface::Kind::Drop ? 0.0 : -reach, hi = reach;
+  double lo = -reach, hi = reach;
   if (s.kind == InitialSurface::Kind::Paraboloid) {
     const double k = s.spinRate * s.spinRate / (2.0 * s.axialAcceleration);
     const double rim = std::max(shape.radius(), 0.5 * shape.boxSize().head<2>().norm());

@@ -2,7 +2,8 @@
 
 #include <array>
 #include <cmath>
-#include <stdexcept>
+
+#include "core/Errors.hpp"
 
 namespace slosh6 {
 namespace {
@@ -103,7 +104,7 @@ class FaceStencil {
     const double rho = rhoBefore(F);
     const double mass = rho - dt * div.mass;
     if (!(mass > 0.0)) {
-      throw std::runtime_error(
+      throw DivergenceError(
           "momentum transport: a control volume lost all its mass in one step (Courant "
           "number too large for the donor-cell mass flux)");
     }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 #include "EmbeddedGeometry.hpp"
 #include "FieldOutput.hpp"
@@ -211,7 +212,8 @@ void TankFlowSolver::step(const TankKinematics& middle, double dt) {
   FlowFields& f = *fields_;
   const IndexBox& owned = domain_->owned();
   double t0 = MPI_Wtime();
-  copyInto(f.rho.field(), *densityBefore_);  // rho^n for the momentum transport
+  // rho^n for the momentum transport; f.rho is rewritten from c^{n+1} below.
+  std::swap(f.rho, *densityBefore_);
   vof_->advance(f, dt, stats_.steps);
   wetting_->fill(f.c);
   updateProperties();
