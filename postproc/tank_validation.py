@@ -17,7 +17,9 @@ observed order between successive runs is log(e1/e2) / log(h1/h2).
                      mode as a second component), damping ratio against Mikishev's
                      correlation
     static_drop      R = 12.5 mm water drop, sigma = 0.07: Laplace jump 2 sigma / R from the
-                     last snapshot; spurious currents max|u| sqrt(D rho_l / sigma)
+                     last snapshot; spurious currents max|u| sqrt(D rho_l / sigma) at the
+                     end and their peak over the run; kinetic-energy growth (largest value
+                     of the last third of the run over that of the first third)
     spinup_cylinder  R = 0.2 m, Omega = 6 rad/s, g = 9.81, depth 0.1 m: column heights of the
                      last snapshot against seed 2 Eqs. 1-3, in cells
     hydrostatic_box  wall force against -m f (f = 9.81 along z)
@@ -136,8 +138,18 @@ def case_static_drop(run):
     # Outside: the gas in the corners of the box (solid padding cells carry no pressure).
     jump = p[r < 0.5 * radius].mean() - p[fluid & (r > 1.3 * radius)].mean()
     laplace = 2 * sigma / radius
+    scale = np.sqrt(2 * radius * rho / sigma)
+    with open_h5(Path(run) / "tank.h5") as f:
+        t = f["/tank/time"][1:]
+        dt = f["/tank/dt"][1:]
+        peak = f["/tank/max_cfl"][1:] * h / dt  # largest speed over each output interval
+        energy = f["/tank/kinetic_energy"][1:]
+    third = t[-1] / 3
     return {"error": abs(jump / laplace - 1), "jump": jump, "laplace": laplace,
-            "spurious": speed.max() * np.sqrt(2 * radius * rho / sigma)}
+            "spurious": speed.max() * scale, "spurious_peak": peak.max() * scale,
+            # growth of the currents: largest kinetic energy of the last third of the run
+            # over that of the first third (an oscillation that does not grow stays near 1)
+            "energy_growth": energy[t >= 2 * third].max() / energy[t <= third].max()}
 
 
 def case_spinup_cylinder(run):

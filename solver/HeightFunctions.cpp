@@ -21,8 +21,8 @@ using Offset = std::array<int, 3>;
 /// cells): VOF advection leaves residue of this order or below. Heights still sum the
 /// end cells' own c, so the tolerance does not enter their values.
 constexpr double kVofTolerance = 1e-6;
-/// A column reaches this many cells either side of the cell's row (7-cell columns).
-constexpr int kColumnReach = 3;
+/// A column reaches this many cells either side of the cell's row (9-cell columns).
+constexpr int kColumnReach = 4;
 /// A cell at least this solid is solid (a cut cell that is mostly wall).
 constexpr double kSolidThreshold = 0.5;
 /// Youngs' weights of the centre and side planes of the 3x3x3 difference stencil.
@@ -31,6 +31,9 @@ constexpr double kYoungsSideWeight = 1.0;
 /// Below this change of c per cell the normal is undefined (c uniform up to round-off):
 /// far above round-off, far below the O(0.1) per cell across a resolved interface.
 constexpr double kMinGradient = 1e-8;
+/// Weight of the two side rows in the filtered second differences of the heights (header,
+/// step 3): Basilisk's value (src/curvature.h, kappa_z).
+constexpr double kSecondDifferenceFilter = 0.2;
 /// The least-squares height fit uses the 5x5 columns with transverse offsets up to this
 /// (still inside the cube +-kColumnReach that the caller provides).
 constexpr int kFitReach = 2;
@@ -168,8 +171,13 @@ std::optional<double> heightCurvature(const Stencil& s, int axis, int sign) {
   const auto& H = heights;
   const double hx = 0.5 * (H[2][1] - H[0][1]);
   const double hy = 0.5 * (H[1][2] - H[1][0]);
-  const double hxx = H[2][1] - 2.0 * H[1][1] + H[0][1];
-  const double hyy = H[1][2] - 2.0 * H[1][1] + H[1][0];
+  // Second differences along x on the rows b = -1, 0, 1 (and along y likewise), the
+  // side rows weighted by kSecondDifferenceFilter.
+  const auto dxx = [&](int b) { return H[2][b] - 2.0 * H[1][b] + H[0][b]; };
+  const auto dyy = [&](int a) { return H[a][2] - 2.0 * H[a][1] + H[a][0]; };
+  const double f = kSecondDifferenceFilter;
+  const double hxx = (dxx(1) + f * (dxx(0) + dxx(2))) / (1.0 + 2.0 * f);
+  const double hyy = (dyy(1) + f * (dyy(0) + dyy(2))) / (1.0 + 2.0 * f);
   const double hxy = 0.25 * (H[2][2] - H[2][0] - H[0][2] + H[0][0]);
   return graphCurvature(hxx, hyy, hxy, hx, hy);
 }

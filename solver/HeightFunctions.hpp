@@ -18,19 +18,29 @@
  *      no normal (invalid) where |grad(c)| < 1e-8 per cell (c uniform).
  *   2. Columns: along an axis d with orientation s_d = sign(n_d) (from liquid to gas), the
  *      column through the cell at transverse offset (a, b) walks from the cell's row at
- *      most 3 cells towards the liquid to the first full cell (t_f) and at most 3 cells
- *      towards the gas to the first empty cell (t_e): columns of up to 7 cells. It is
- *      consistent when both ends exist, no solid cell is met and it reads full* mixed*
- *      empty from t_f to t_e. Its height, from the centre of the cell's row along s_d e_d,
+ *      most 4 cells towards the liquid to the first full cell (t_f) and at most 4 cells
+ *      towards the gas to the first empty cell (t_e): columns of up to 9 cells (Basilisk's
+ *      heights.h reaches further still). The column is consistent when both ends exist,
+ *      no solid cell is met and it reads full* mixed* empty from t_f to t_e. Its height,
+ *      from the centre of the cell's row along s_d e_d,
  *          H(a, b) = t_f - 1/2 + sum_{t = t_f..t_e} c_t.
- *      Full/empty mean within 1e-6 of 1/0.
+ *      Full/empty mean within 1e-6 of 1/0. With +-3 only 69 % of a sphere's interface
+ *      cells at 8 cells per radius had complete 3x3 heights, with +-4 84 %; the others
+ *      take the neighbours' mean (below), whose response to a local bump is not
+ *      restoring: with +-3 a static drop at 16 cells per radius was unstable.
  *   3. Height functions: along the axis of the largest |n_d|, the 3x3 columns a, b in
  *      {-1, 0, 1} must all be consistent; with second-order central differences
- *          H_x = (H(1,0) - H(-1,0)) / 2,       H_xx = H(1,0) - 2 H(0,0) + H(-1,0),
+ *          H_x = (H(1,0) - H(-1,0)) / 2,
+ *          H_xx = [D(0) + f (D(1) + D(-1))] / (1 + 2 f),  D(b) = H(1,b) - 2 H(0,b) + H(-1,b),
  *          H_xy = (H(1,1) - H(1,-1) - H(-1,1) + H(-1,-1)) / 4     (and likewise in y),
  *      the interface is the graph z = H(x, y) with the liquid below, hence
  *          kappa = -(H_xx (1 + H_y^2) + H_yy (1 + H_x^2) - 2 H_xy H_x H_y)
  *                  / (h (1 + H_x^2 + H_y^2)^{3/2}).
+ *      The second differences are filtered over the three rows with f = 0.2 (Basilisk,
+ *      src/curvature.h, kappa_z: "necessary to avoid a numerical mode when the curvature
+ *      is used to compute surface tension"). Unfiltered, a static drop at 8 cells per
+ *      radius gained kinetic energy 1e-10 -> 2.5e-6 J in 0.3 s; filtered it stays near
+ *      1e-10 J. The filter adds an O(h^2) error (a sphere's mean error doubles).
  *      If a column is inconsistent the other two axes are tried, by decreasing |n_d|.
  *      (Result::fromHeights is true only for this step.)
  *   4. Fallback, least-squares paraboloids (Popinet 2009, sec. 2.3), evaluated at x = y = 0:
@@ -63,8 +73,8 @@
  * Fluids 57, 2008) are imposed by the caller: fill c in the solid ghost cells from the
  * angle and pass a null solid view, so the columns extend into the wall.
  *
- * Stencil: atCell reads c (and solid) on the cube (i, j, k) +- 3: ghost width 3. field()
- * averages over the 26 neighbours; with ghost width 4 it also evaluates the ring of cells
+ * Stencil: atCell reads c (and solid) on the cube (i, j, k) +- 4: ghost width 4. field()
+ * averages over the 26 neighbours; with ghost width 5 it also evaluates the ring of cells
  * just outside `interior`, so its result does not depend on the domain decomposition.
  */
 #include "Array3.hpp"
@@ -79,13 +89,13 @@ struct Result {
 
 /// Curvature at interface cell (i,j,k) (0 < c < 1, or a full/empty cell next to the
 /// interface): height functions in the direction of the largest normal component (columns
-/// of up to 7 cells, i.e. +-3, consistent heights required in a 3x3 stencil of columns);
+/// of up to 9 cells, i.e. +-4, consistent heights required in a 3x3 stencil of columns);
 /// if heights are not consistent, the other two directions; fallback: least-squares
 /// paraboloids through the heights of neighbouring columns (symmetric sets in the 5x5
 /// columns of one axis), then through the PLIC centroids of the 3x3x3 block (Popinet 2009
 /// sec. 2.3); invalid if even that fails. `solid` (1 inside the solid/outside the tank, 0 in
 /// the fluid; may be a null view) marks cells where columns stop. c must be valid on the
-/// cells +-3 in every direction (ghost width 3).
+/// cells +-4 in every direction (ghost width 4).
 Result atCell(const Array3<const double>& c, const Array3<const double>& solid, int i, int j, int k,
               double h);
 

@@ -17,9 +17,9 @@
 namespace slosh6 {
 namespace {
 
-/// Ghost width: PLIC sweeps read +-2, height functions +-3, and the curvature's averaging
+/// Ghost width: PLIC sweeps read +-2, height functions +-4, and the curvature's averaging
 /// pass one more ring so that it does not depend on the decomposition.
-constexpr int ghostWidth = 4;
+constexpr int ghostWidth = 5;
 /// Solid layers around the tank's bounding box.
 constexpr int padding = 1;
 /// Grid sizes are rounded up to multiples of 8 (four multigrid levels), or of 4 on small

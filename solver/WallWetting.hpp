@@ -19,7 +19,7 @@
  *
  * Beyond the grid's outer boundary c is mirrored (OuterFill::Mirror), which continues the
  * same rule for a box tank that fills the grid. Layers are filled up to the ghost width
- * minus one (the height functions read 3 cells), with a ghost exchange after each layer,
+ * minus one (the height functions read 4 cells), with a ghost exchange after each layer,
  * so the result does not depend on the decomposition.
  */
 #include <array>
@@ -32,7 +32,7 @@ namespace slosh6 {
 class WallWetting {
  public:
   /// Layers of solid cells that receive a value (the height-function reach).
-  static constexpr int layers = 3;
+  static constexpr int layers = 4;
 
   /// Classifies the solid cells of `volume` (ghosts current) by distance from the fluid.
   WallWetting(const TankDomain& domain, const GhostedField& volume);

@@ -125,32 +125,60 @@ TEST(Validation, CylinderSloshFrequencyMatchesSp106) {
       fit.frequency, w, 100.0 * (fit.frequency / w - 1.0), fit.decayRate / w, mikishev);
 }
 
-// Static drop in zero g (Popinet 2009, sec. 5.1): a water drop of radius R in air,
-// 16 cells per radius. The balanced-force scheme with height-function curvature must
-// give the Laplace jump 2 sigma / R within 2 % (the curvature error at this resolution is
-// ~0.3 %, the pressure averages add the interface cells' smearing); the spurious
-// currents are reported as the capillary number max|u| sqrt(D / sigma) (sic: per unit
-// density, Popinet's normalisation with rho = 1 is max|u| / sqrt(sigma/(rho D))).
+// Static drop in zero g (Popinet 2009, sec. 5.1): water in air, R = 12.5 mm, 16 cells per
+// radius in a box of 3 R (input/tank/static_drop.yaml), started from the exact sphere at
+// rest and run for 0.1 s (100 steps). The cubic grid's anisotropy excites the l = 4
+// capillary mode (Rayleigh: omega^2 = l (l - 1) (l + 2) sigma / (rho R^3), period
+// 0.124 s; its kinetic energy peaks every 0.062 s, as measured), so each third of the run
+// holds one energy peak.
+// The balanced-force scheme with height-function curvature must give:
+// - the Laplace jump 2 sigma / R within 2 % (the curvature error at this resolution is
+//   ~0.4 %, the pressure averages add the interface cells' smearing);
+// - small spurious currents: max|u| sqrt(rho D / sigma) below 1e-2 at every step (measured
+//   <= 4.4e-3 over 0.5 s; Popinet's height-function currents are of this order before
+//   viscous decay; an unstable curvature reached 7 within 0.05 s);
+// - currents that do not grow: the largest kinetic energy of the last third of the run
+//   within 2x that of the first third. The energy oscillates with the capillary mode
+//   (measured peaks 1.1e-11 J falling to 6.5e-12 J over 0.5 s), while the numerical mode
+//   that the filtered heights remove grew it tenfold every 0.015 s; the mode's viscous
+//   decay time, R^2 / ((l - 1) (2 l + 1) nu) = 5.8 s, is too long to assert decay here.
 TEST(Validation, StaticDropLaplacePressure) {
-  const double radius = 0.0125, h = radius / 16.0;
+  const double radius = 0.0125, h = radius / 16.0, duration = 0.1;
   const FluidPair fluids{1000.0, 1e-3, 1.0, 1.8e-5, 0.07};
   CfdSettings cfg;
   cfg.cellSize = h;
   InitialSurface drop;
   drop.kind = InitialSurface::Kind::Drop;
-  const TankShape box = TankShape::box(Vec3::Constant(2.25 * radius));
+  const TankShape box = TankShape::box(Vec3::Constant(3.0 * radius));
   TankFlowSolver s(MPI_COMM_WORLD, box, fluids, 4.0 / 3.0 * pi * std::pow(radius, 3), cfg, drop,
                    0.0);
   const TankKinematics zeroG = still(Vec3::Zero(), 0.0);
   s.initialisePressure(zeroG);
+  const double velocityScale =
+      std::sqrt(fluids.surfaceTension / (2.0 * radius * fluids.liquidDensity));
+  const auto maxSpeed = [&] {
+    double local = 0.0;
+    const FlowFields& f = s.fields();
+    forEachCell(s.domain().owned(), [&](int i, int j, int k) {
+      for (const GhostedField& u : f.u) local = std::max(local, std::abs(u(i, j, k)));
+    });
+    double all = 0.0;
+    MPI_Allreduce(&local, &all, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+    return all;
+  };
+  double peakCapillary = 0.0, firstThird = 0.0, lastThird = 0.0;
   TankKinematics begin = zeroG;
-  for (int n = 1; n <= 20; ++n) {
+  while (s.time() < duration) {
     TankKinematics end = begin;
-    end.time = s.time() + s.stableTimeStep();
+    end.time = std::min(duration, s.time() + s.stableTimeStep());
     s.advance(begin, end);
     begin = end;
+    peakCapillary = std::max(peakCapillary, maxSpeed() / velocityScale);
+    const double energy = s.integrals().kineticEnergy;
+    if (s.time() <= duration / 3.0) firstThird = std::max(firstThird, energy);
+    if (s.time() >= 2.0 * duration / 3.0) lastThird = std::max(lastThird, energy);
   }
-  double sums[4] = {0, 0, 0, 0}, maxU = 0.0;
+  double sums[4] = {0, 0, 0, 0};
   const FlowFields& f = s.fields();
   forEachCell(s.domain().owned(), [&](int i, int j, int k) {
     if (f.volume(i, j, k) < 1.0) return;
@@ -162,19 +190,20 @@ TEST(Validation, StaticDropLaplacePressure) {
       sums[2] += f.p(i, j, k);
       sums[3] += 1.0;
     }
-    for (const GhostedField& u : f.u) maxU = std::max(maxU, std::abs(u(i, j, k)));
   });
-  double total[4] = {0, 0, 0, 0}, maxAll = 0.0;
+  double total[4] = {0, 0, 0, 0};
   MPI_Allreduce(sums, total, 4, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
-  MPI_Allreduce(&maxU, &maxAll, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
   const double jump = total[0] / total[1] - total[2] / total[3];
   const double laplace = 2.0 * fluids.surfaceTension / radius;
   EXPECT_NEAR(jump, laplace, 0.02 * laplace);
+  EXPECT_LT(peakCapillary, 1e-2);
+  EXPECT_GT(firstThird, 0.0);
+  EXPECT_LT(lastThird, 2.0 * firstThird);
   report(
-      "static drop: pressure jump %.5f Pa (Laplace %.5f, %+.3f %%), max|u| %.3e m/s, "
-      "max|u| sqrt(D rho_l / sigma) %.3e\n",
-      jump, laplace, 100.0 * (jump / laplace - 1.0), maxAll,
-      maxAll * std::sqrt(2.0 * radius * fluids.liquidDensity / fluids.surfaceTension));
+      "static drop at t = %.3f s: pressure jump %.5f Pa (Laplace %.5f, %+.3f %%), peak "
+      "max|u| sqrt(D rho_l / sigma) %.3e, largest kinetic energy first/last third %.3e/%.3e J\n",
+      s.time(), jump, laplace, 100.0 * (jump / laplace - 1.0), peakCapillary, firstThird,
+      lastThird);
 }
 
 // Spin-up to rigid rotation (seed 2 Eqs. 1-3): a cylinder R = 0.2 m spun up to 6 rad/s in

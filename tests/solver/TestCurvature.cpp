@@ -250,8 +250,8 @@ void print(const char* name, double cellsPerRadius, const Errors& e, const Field
 constexpr double kRadius = 0.01;
 /// Off-grid centre (cells): no symmetry of the grid is shared by the shape.
 const Vec3 kCentre(0.37, 0.21, 0.53);
-/// Ghost width of the test blocks: 3 for atCell, 4 so that field() sees the ring too.
-constexpr int kGhost = 4;
+/// Ghost width of the test blocks: 4 for atCell, 5 so that field() sees the ring too.
+constexpr int kGhost = 5;
 
 /// The octant x, y, z >= centre of a sphere of radius R cells (the octant holds every
 /// normal orientation up to symmetry, at an eighth of the cost).
@@ -283,14 +283,19 @@ struct CylinderCase {
 
 /// Published and measured behaviour the bounds below rest on. Popinet (2009) reports
 /// second-order convergence of the height-function curvature of a sphere, about 0.3 % at
-/// 25 cells per diameter (R/h = 12.5). Measured here, relative errors at R/h = 8, 16, 32:
-///   sphere    3x3 heights  mean 6.0e-3 1.4e-3 3.6e-4   max 6.9e-3 2.7e-3 9.8e-4
-///             all cells    mean 9.8e-3 2.4e-3 5.8e-4   max 3.0e-2 1.3e-2 3.3e-3
+/// 25 cells per diameter (R/h = 12.5), with unfiltered second differences. The solver
+/// filters them (Basilisk's curvature.h, weight 0.2 on the side rows): that roughly
+/// doubles the sphere's mean error but removes the numerical mode that made a static drop's
+/// spurious currents grow (header of HeightFunctions.hpp). Measured here, relative errors
+/// at R/h = 8, 16, 32:
+///   sphere    3x3 heights  mean 1.4e-2 3.6e-3 8.9e-4   max 2.8e-2 6.6e-3 1.5e-3
+///             all cells    mean 1.6e-2 3.8e-3 9.2e-4   max 3.5e-2 1.1e-2 4.8e-3
 ///   cylinder  all cells    mean 7.8e-3 1.9e-3 4.8e-4   max 1.4e-2 3.0e-3 7.4e-4
-/// (the sphere at R/h = 12.5 interpolates to ~0.25 %, in line with Popinet). The bounds
-/// are those numbers times about 1.5, rounded up: a change that loses accuracy fails,
-/// round-off and compiler differences do not. The order checks ask for 1.7 where 2 is
-/// expected and 2.0-2.05 is measured (means).
+/// (unfiltered, the sphere's means were 5.7e-3 1.6e-3 4.0e-4 on the 3x3 heights; the
+/// cylinder's heights do not vary along its axis, so the filter leaves it unchanged). The
+/// bounds are those numbers times about 1.5, rounded up: a change that loses accuracy
+/// fails, round-off and compiler differences do not. The order checks ask for 1.7 where 2
+/// is expected and 1.96-2.05 is measured (means).
 struct Bounds {
   double R, meanHeights, maxHeights, mean, max;
 };
@@ -317,9 +322,9 @@ TEST(CurvatureFixture, VolumeFractionsAreExact) {
 }
 
 TEST(CurvatureSphere, ConvergesAtSecondOrder) {
-  const std::array<Bounds, 3> bounds{{{8.0, 9e-3, 1.1e-2, 1.7e-2, 4.5e-2},
-                                      {16.0, 2.2e-3, 4.1e-3, 3.8e-3, 2.0e-2},
-                                      {32.0, 5.5e-4, 1.5e-3, 9.5e-4, 5.0e-3}}};
+  const std::array<Bounds, 3> bounds{{{8.0, 2.1e-2, 4.2e-2, 2.4e-2, 5.2e-2},
+                                      {16.0, 5.4e-3, 9.9e-3, 5.7e-3, 1.6e-2},
+                                      {32.0, 1.4e-3, 2.3e-3, 1.4e-3, 7.2e-3}}};
   std::vector<Errors> errors;
   for (const Bounds& b : bounds) {
     const SphereCase s(b.R, false);
@@ -331,8 +336,8 @@ TEST(CurvatureSphere, ConvergesAtSecondOrder) {
     EXPECT_LT(e.maxHeights, b.maxHeights);
     EXPECT_LT(e.mean, b.mean);
     EXPECT_LT(e.max, b.max);
-    // Most cells use the 3x3 heights (measured 69 %, 78 %, 82 %).
-    EXPECT_GT(e.fromHeights, e.cells / 2);
+    // Most cells use the 3x3 heights (columns of +-4: measured 84 %, 95 %, 98 %).
+    EXPECT_GT(e.fromHeights, 3 * e.cells / 4);
     errors.push_back(e);
   }
   for (std::size_t m = 0; m + 1 < errors.size(); ++m) {
@@ -397,9 +402,10 @@ TEST(CurvaturePlane, IsFlatToRoundOff) {
   EXPECT_GT(cells, 0);
 }
 
-TEST(CurvaturePlane, MostlyUsesHeightsWhenNearlyAligned) {
-  // Largest normal component along z, slopes 0.39 and 0.65: only cells that the plane just
-  // clips at a corner need columns longer than 7 cells (measured 120 of 127).
+TEST(CurvaturePlane, UsesHeightsWhenNearlyAligned) {
+  // Largest normal component along z, slopes 0.39 and 0.65: the columns of +-4 cells are
+  // complete for every mixed cell (measured 127 of 127; with +-3, 120, the cells that the
+  // plane just clips at a corner failing).
   const Vec3 m(0.31, -0.52, 0.8);
   const IndexBox interior{{0, 0, 0}, {8, 8, 8}};
   const Field3<double> c = fill(interior.grown(kGhost), [&](int i, int j, int k) {
@@ -412,29 +418,35 @@ TEST(CurvaturePlane, MostlyUsesHeightsWhenNearlyAligned) {
     ++cells;
     fromHeights += atCell(c.view(), kNoSolid, i, j, k, 1e-3).fromHeights ? 1 : 0;
   });
-  EXPECT_GT(fromHeights, 9 * cells / 10);
+  EXPECT_EQ(fromHeights, cells);
 }
 
-TEST(CurvaturePlane, DiagonalPlaneNeedsTheFallback) {
-  // n = (1, 1, 1) / sqrt(3): slope 1 along both transverse axes, so a corner column of the
-  // 3x3 stencil meets the interface about 2 cells off the cell's row, over 2 cells, and
-  // its full or empty end lies about 4 cells away, beyond +-3: along no axis are the 3x3
-  // heights complete, and every cell takes the (here exact) fallback.
+TEST(CurvaturePlane, DiagonalPlaneFallsBackWhereColumnsAreIncomplete) {
+  // n = (1, 1, 1) / sqrt(3), the worst orientation for columns: slope 1 along both
+  // transverse axes, so a corner column of the 3x3 stencil meets the interface about 2
+  // cells off the cell's row, over 2 cells, and its full or empty end lies 4 to 5 cells
+  // away. Columns of +-4 cells complete the heights of some cells (measured 27 of 79; with
+  // +-3, none); the others must take the fallback, which is exact for a plane.
   const Vec3 m(1.0, 1.0, 1.0);
   const IndexBox interior{{0, 0, 0}, {6, 6, 6}};
+  const double h = 1e-3;
   const Field3<double> c = fill(interior.grown(kGhost), [&](int i, int j, int k) {
     return planeFraction(m, 0.3 + m.dot(Vec3(3.0, 3.0, 3.0)), i, j, k);
   });
   long cells = 0;
+  long fromHeights = 0;
   long fallback = 0;
   forEachCell(interior, [&](int i, int j, int k) {
     if (!isMixed(c(i, j, k))) return;
-    const Result r = atCell(c.view(), kNoSolid, i, j, k, 1e-3);
+    const Result r = atCell(c.view(), kNoSolid, i, j, k, h);
     ++cells;
+    fromHeights += r.valid && r.fromHeights ? 1 : 0;
     fallback += r.valid && !r.fromHeights ? 1 : 0;
+    EXPECT_LT(std::abs(r.kappa) * h, 1e-12);  // as IsFlatToRoundOff
   });
-  EXPECT_EQ(fallback, cells);
-  EXPECT_GT(cells, 0);
+  EXPECT_EQ(fromHeights + fallback, cells);
+  EXPECT_GT(fromHeights, 0);
+  EXPECT_GT(fallback, 0);
 }
 
 TEST(CurvatureBubble, HasTheOppositeSignOfTheDrop) {
