@@ -20,6 +20,9 @@ observed order between successive runs is log(e1/e2) / log(h1/h2).
                      last snapshot; spurious currents max|u| sqrt(D rho_l / sigma) at the
                      end and their peak over the run; kinetic-energy growth (largest value
                      of the last third of the run over that of the first third)
+    meniscus_cylinder  R = 10 mm, zero g, contact angle 60 degrees: p_gas - p_liquid
+                     against 2 sigma cos(theta) / R; surface rise from the axis to R/2
+                     against the spherical cap of radius R / cos(theta)
     spinup_cylinder  R = 0.2 m, Omega = 6 rad/s, g = 9.81, depth 0.1 m: column heights of the
                      last snapshot against seed 2 Eqs. 1-3, in cells
     hydrostatic_box  wall force against -m f (f = 9.81 along z)
@@ -152,6 +155,33 @@ def case_static_drop(run):
             "energy_growth": energy[t >= 2 * third].max() / energy[t <= third].max()}
 
 
+def case_meniscus_cylinder(run):
+    radius, length, sigma, theta = 0.01, 0.04, 0.07, np.radians(60.0)
+    h = cell_size(run)
+    with open_h5(last_snapshot(run)) as f:
+        c = f["c"][:]
+        p = f["p"][:]
+        solid = f["solid"][:]
+    x, y, z = cell_centres(c.shape, h)
+    fluid = solid < 0.5
+    heights = np.sum(c * (1 - solid), axis=0) * h - 0.5 * length  # surface z, tank frame
+    r = np.sqrt(x[0] ** 2 + y[0] ** 2)
+    axis = heights[r < 1.5 * h].mean()
+    # Pressures away from the surface (more than 3 cells below the lowest point and above
+    # the highest), in the fluid cells only.
+    low, high = heights[r < radius - h].min(), heights[r < radius - h].max()
+    liquid = p[fluid & (c > 0.999) & (z < low - 3 * h)].mean()
+    gas = p[fluid & (c < 0.001) & (z > high + 3 * h)].mean()
+    expected = 2 * sigma * np.cos(theta) / radius
+    # Rise from the axis to r = R/2 (clear of the cut cells at the wall) against the cap.
+    cap = radius / np.cos(theta)
+    ring = np.abs(r - 0.5 * radius) < 0.5 * h
+    rise = heights[ring].mean() - axis
+    rise_cap = cap - np.sqrt(cap ** 2 - (0.5 * radius) ** 2)
+    return {"error": abs((gas - liquid) / expected - 1), "jump": gas - liquid,
+            "expected": expected, "rise_half_radius": rise, "rise_cap": rise_cap}
+
+
 def case_spinup_cylinder(run):
     radius, omega, depth = 0.2, 6.0, 0.1
     h = cell_size(run)
@@ -180,6 +210,7 @@ CASES = {
     "slosh_box": case_slosh_box,
     "slosh_cylinder": case_slosh_cylinder,
     "static_drop": case_static_drop,
+    "meniscus_cylinder": case_meniscus_cylinder,
     "spinup_cylinder": case_spinup_cylinder,
     "hydrostatic_box": case_hydrostatic_box,
 }

@@ -166,7 +166,7 @@ TankFlowSolver::TankFlowSolver(MPI_Comm comm, const TankShape& shape, const Flui
     f.aperture[d].updateGhosts();
     f.wall[d].updateGhosts();
   }
-  wetting_ = std::make_unique<WallWetting>(*domain_, f.volume);
+  wetting_ = std::make_unique<WallWetting>(*domain_, f.volume, settings.contactAngle);
   double local = 0.0;
   forEachCell(domain_->owned(), [&](int i, int j, int k) { local += f.volume(i, j, k); });
   MPI_Allreduce(&local, &discreteVolume_, 1, MPI_DOUBLE, MPI_SUM, comm);

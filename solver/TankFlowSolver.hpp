@@ -40,6 +40,7 @@ struct CfdSettings {
   double maxTimeStep = 0.0;         ///< s; 0: no cap
   double pressureTolerance = 1e-7;  ///< relative residual of the pressure solve
   double rebuildFactor = 1.5;       ///< preconditioner rebuilt beyond this x baseline iterations
+  double contactAngle = 0.0;        ///< static contact angle at the walls, rad (0: fully wetting)
 };
 
 /// Counters and timings since the start (this rank's wall time per phase, s).

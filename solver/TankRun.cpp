@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "FieldOutput.hpp"
+#include "core/Constants.hpp"
 #include "core/Errors.hpp"
 #include "output/HistoryWriter.hpp"
 #include "output/Progress.hpp"
@@ -50,6 +51,7 @@ CfdSettings cfdSettings(const CfdDeck& d) {
   s.maxTimeStep = d.maxTimeStep;
   s.pressureTolerance = d.pressureTolerance;
   s.rebuildFactor = d.rebuildFactor;
+  s.contactAngle = d.contactAngle * constants::pi / 180.0;
   return s;
 }
 

@@ -66,7 +66,8 @@ foreach(ranks 1 2)
 endforeach()
 # Validation of the CFD solver against theory at CI resolution (2 ranks, one test each).
 foreach(case RectangularTankSloshFrequencyAndMomentumBalance CylinderSloshFrequencyMatchesSp106
-             StaticDropLaplacePressure SpinUpReachesSeed2Paraboloid)
+             StaticDropLaplacePressure ZeroGravityMeniscusMeetsTheContactAngle
+             SpinUpReachesSeed2Paraboloid)
   add_test(NAME validation_${case}
            COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 2 --oversubscribe
                    $<TARGET_FILE:slosh6_mpi_tests> --gtest_filter=Validation.${case})

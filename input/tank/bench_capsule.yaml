@@ -10,6 +10,7 @@ tank:
   ullage: {density: 1.0, viscosity: 1.8e-5}
   fill: {fraction: 0.5}
   cfd:
+    contact_angle: 90           # neutral, as the peers of the benchmark
     cells: 32768
     max_time_step: 0.005
     initial: {type: flat, perturbation: 0.01}

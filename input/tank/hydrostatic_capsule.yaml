@@ -8,6 +8,7 @@ tank:
   ullage: {density: 1.0, viscosity: 1.8e-5}
   fill: {fraction: 0.5}
   cfd:
+    contact_angle: 90           # neutral: the theory compared with neglects capillarity
     cell_size: 0.05
     initial: {type: flat}
 motion:

@@ -9,6 +9,7 @@ tank:
   ullage: {density: 1.0, viscosity: 1.8e-5}
   fill: {fraction: 0.5}
   cfd:
+    contact_angle: 90           # neutral: the theory compared with neglects capillarity
     cell_size: 0.03125          # 32 x 16 x 32 cells
     max_time_step: 0.005
     initial: {type: flat, perturbation: 0.01}

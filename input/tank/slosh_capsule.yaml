@@ -9,6 +9,7 @@ tank:
   ullage: {density: 1.0, viscosity: 1.8e-5}
   fill: {fraction: 0.5}
   cfd:
+    contact_angle: 90           # neutral: the theory compared with neglects capillarity
     cells: 32768
     max_time_step: 0.004
     initial: {type: flat}

@@ -10,6 +10,7 @@ tank:
   ullage: {density: 1.0, viscosity: 1.8e-5}
   fill: {fraction: 0.25}
   cfd:
+    contact_angle: 90           # neutral: the theory compared with neglects capillarity
     cell_size: 0.025
     initial: {type: flat}
 motion:

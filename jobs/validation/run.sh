@@ -27,5 +27,6 @@ case_runs hydrostatic_box hydrostatic_box.yaml 0.0625 0.03125
 case_runs slosh_box slosh_box.yaml 0.0625 0.03125 0.015625
 case_runs slosh_cylinder slosh_cylinder.yaml 0.0375 0.025 0.01875
 case_runs static_drop static_drop.yaml 0.0015625 0.00078125
+case_runs meniscus_cylinder meniscus_cylinder.yaml 0.00125 0.000625
 case_runs spinup_cylinder spinup_cylinder.yaml 0.025 0.0125
 echo "results: $out/results.md" >&2

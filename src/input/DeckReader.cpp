@@ -285,6 +285,7 @@ class Reader {
     if (m["max_time_step"]) c.maxTimeStep = m["max_time_step"].as<double>();
     c.pressureTolerance = m["pressure_tolerance"].as<double>();
     c.rebuildFactor = m["preconditioner_rebuild"].as<double>();
+    c.contactAngle = m["contact_angle"].as<double>();
     const YAML::Node init = m["initial"];
     c.initial = init["type"].Scalar();
     if (init["perturbation"]) c.perturbation = init["perturbation"].as<double>();

@@ -125,6 +125,16 @@ std::vector<Field> cfdFields() {
                              "more than this times the iterations after its last set-up.")
                       .above(1.0),
                   "1.5"),
+      withDefault("contact_angle",
+                  Spec::real("deg",
+                             "Static contact angle of the liquid at the walls, measured "
+                             "through the liquid: 0 fully wetting (the paper's), 90 neutral "
+                             "(a flat surface at rest is then the equilibrium), 180 not "
+                             "wetting. Below atan(1/4) = 14 deg the grid acts as 14 deg "
+                             "(solver/WallWetting.hpp).")
+                      .atLeast(0.0)
+                      .atMost(180.0),
+                  "0.0"),
       withDefault(
           "initial",
           Spec::map("Initial free surface.",

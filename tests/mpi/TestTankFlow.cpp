@@ -55,6 +55,7 @@ TEST(TankFlow, HydrostaticBoxIsBalancedExactly) {
   cfg.cellSize = 1.0 / 16.0;
   cfg.maxTimeStep = 0.01;
   cfg.pressureTolerance = 1e-12;
+  cfg.contactAngle = 0.5 * constants::pi;  // the flat surface is the equilibrium
   const Vec3 f(0.0, 0.0, 9.81);
   InitialSurface flat;
   flat.specificForce = f;
@@ -79,6 +80,7 @@ TEST(TankFlow, HydrostaticCapsuleStaysNearRest) {
   CfdSettings cfg;
   cfg.cellSize = 0.05;
   cfg.maxTimeStep = 0.01;
+  cfg.contactAngle = 0.5 * constants::pi;  // the flat surface is the equilibrium
   const Vec3 f(0.0, 0.0, 2.0);
   InitialSurface flat;
   flat.specificForce = f;
@@ -120,7 +122,8 @@ TEST(TankFlow, LiquidVolumeConservedUnderVigorousSloshing) {
 // The same sloshing case on all ranks and on rank 0 alone: domain decomposition changes
 // only the summation order of the Krylov solver's reductions, so the wall loads agree to
 // what the pressure tolerance (1e-7) lets through, measured ~5e-10 after 50 steps; the
-// bound 1e-8 is the requirement.
+// bound 1e-8 is the requirement. The default contact angle (0 degrees) makes the wall
+// wetting exchange the contact planes between the ranks too.
 TEST(TankFlow, WallLoadsIndependentOfRankCount) {
   int size = 1, rank = 0;
   MPI_Comm_size(MPI_COMM_WORLD, &size);

@@ -19,6 +19,10 @@ using constants::pi;
 
 const FluidPair waterAir{1000.0, 1e-3, 1.0, 1.8e-5, 0.07};
 constexpr double g = 9.81;
+/// The slosh and spin-up theories neglect capillarity (Bond numbers rho g L^2 / sigma of
+/// 1e4-1e5, menisci below a cell): their cases run with the neutral 90-degree contact
+/// angle, for which the flat or paraboloidal surface meets the walls as the theory has it.
+constexpr double neutralAngle = 0.5 * pi;
 
 TankKinematics still(const Vec3& f, double t) {
   return {t, f, Vec3::Zero(), Vec3::Zero()};
@@ -30,6 +34,33 @@ void report(const char* format, Args... args) {
   int rank = 0;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   if (rank == 0) std::printf(format, args...);
+}
+
+/// Mean pressure over the whole fluid cells (open volume 1) where `where(x, c)` holds
+/// (x the cell centre in the tank frame, c its liquid fraction), over all ranks.
+double meanPressure(const TankFlowSolver& s,
+                    const std::function<bool(const Vec3&, double)>& where) {
+  double local[2] = {0.0, 0.0};
+  const FlowFields& f = s.fields();
+  forEachCell(s.domain().owned(), [&](int i, int j, int k) {
+    if (f.volume(i, j, k) < 1.0 || !where(s.grid().cellCentre(i, j, k), f.c(i, j, k))) return;
+    local[0] += f.p(i, j, k);
+    local[1] += 1.0;
+  });
+  double total[2] = {0.0, 0.0};
+  MPI_Allreduce(local, total, 2, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+  return total[0] / total[1];
+}
+
+/// Largest velocity component over all ranks.
+double maxSpeed(const TankFlowSolver& s) {
+  double local = 0.0;
+  forEachCell(s.domain().owned(), [&](int i, int j, int k) {
+    for (const GhostedField& u : s.fields().u) local = std::max(local, std::abs(u(i, j, k)));
+  });
+  double all = 0.0;
+  MPI_Allreduce(&local, &all, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+  return all;
 }
 
 struct Series {
@@ -68,17 +99,19 @@ InitialSurface firstMode(double amplitude, double halfLength) {
 }
 
 // Rectangular tank L = 1 m, h = 0.5 m: omega^2 = (pi g/L) tanh(pi h/L), T = 1.1818 s.
-// Released from the first mode at 32 x 16 x 32 cells the period is measured within 0.7 %
-// (second order in h: 3.0 % at 16 cells); the 2 % bound leaves room for the ullage air
-// (a 0.1 % shift) and the fit over two periods.
+// Released from the first mode at 32 x 16 x 32 cells the frequency is measured 1.0 % low
+// over these two periods (the validation job's longer fits: period +2.4, +0.72, +0.22 %
+// at 16, 32, 64 cells); the 2 % bound leaves room for the ullage air (a 0.1 % shift) and
+// the fit over two periods.
 // In the same run the wall force must balance the liquid's momentum: with the tank at
 // rest in x (f_x = 0), F_x = -dP_x/dt. Discretely the two differ by the consistency of the
 // cell-centred momentum with the face-based dynamics (O(h) near the walls and the
-// interface); measured 2 % of the force amplitude, bounded here at 6 %.
+// interface); measured 4.7 % of the force amplitude, bounded here at 6 %.
 TEST(Validation, RectangularTankSloshFrequencyAndMomentumBalance) {
   CfdSettings cfg;
   cfg.cellSize = 1.0 / 32.0;
   cfg.maxTimeStep = 0.005;
+  cfg.contactAngle = neutralAngle;
   TankFlowSolver s(MPI_COMM_WORLD, TankShape::box(Vec3(1.0, 0.5, 1.0)), waterAir, 0.25, cfg,
                    firstMode(0.01, 0.5), 0.0);
   const Series r = slosh(
@@ -110,6 +143,7 @@ TEST(Validation, CylinderSloshFrequencyMatchesSp106) {
   CfdSettings cfg;
   cfg.cellSize = 0.025;
   cfg.maxTimeStep = 0.004;
+  cfg.contactAngle = neutralAngle;
   const TankShape shape = TankShape::cylinder(0.3, 0.9);
   const double volume = pi * 0.3 * 0.3 * 0.3;
   TankFlowSolver s(MPI_COMM_WORLD, shape, waterAir, volume, cfg, firstMode(0.006, 0.3), 0.0);
@@ -156,16 +190,6 @@ TEST(Validation, StaticDropLaplacePressure) {
   s.initialisePressure(zeroG);
   const double velocityScale =
       std::sqrt(fluids.surfaceTension / (2.0 * radius * fluids.liquidDensity));
-  const auto maxSpeed = [&] {
-    double local = 0.0;
-    const FlowFields& f = s.fields();
-    forEachCell(s.domain().owned(), [&](int i, int j, int k) {
-      for (const GhostedField& u : f.u) local = std::max(local, std::abs(u(i, j, k)));
-    });
-    double all = 0.0;
-    MPI_Allreduce(&local, &all, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
-    return all;
-  };
   double peakCapillary = 0.0, firstThird = 0.0, lastThird = 0.0;
   TankKinematics begin = zeroG;
   while (s.time() < duration) {
@@ -173,27 +197,14 @@ TEST(Validation, StaticDropLaplacePressure) {
     end.time = std::min(duration, s.time() + s.stableTimeStep());
     s.advance(begin, end);
     begin = end;
-    peakCapillary = std::max(peakCapillary, maxSpeed() / velocityScale);
+    peakCapillary = std::max(peakCapillary, maxSpeed(s) / velocityScale);
     const double energy = s.integrals().kineticEnergy;
     if (s.time() <= duration / 3.0) firstThird = std::max(firstThird, energy);
     if (s.time() >= 2.0 * duration / 3.0) lastThird = std::max(lastThird, energy);
   }
-  double sums[4] = {0, 0, 0, 0};
-  const FlowFields& f = s.fields();
-  forEachCell(s.domain().owned(), [&](int i, int j, int k) {
-    if (f.volume(i, j, k) < 1.0) return;
-    const double r = s.grid().cellCentre(i, j, k).norm();
-    if (r < 0.5 * radius) {
-      sums[0] += f.p(i, j, k);
-      sums[1] += 1.0;
-    } else if (r > 1.5 * radius) {
-      sums[2] += f.p(i, j, k);
-      sums[3] += 1.0;
-    }
-  });
-  double total[4] = {0, 0, 0, 0};
-  MPI_Allreduce(sums, total, 4, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
-  const double jump = total[0] / total[1] - total[2] / total[3];
+  const double jump =
+      meanPressure(s, [&](const Vec3& x, double) { return x.norm() < 0.5 * radius; }) -
+      meanPressure(s, [&](const Vec3& x, double) { return x.norm() > 1.5 * radius; });
   const double laplace = 2.0 * fluids.surfaceTension / radius;
   EXPECT_NEAR(jump, laplace, 0.02 * laplace);
   EXPECT_LT(peakCapillary, 1e-2);
@@ -206,6 +217,53 @@ TEST(Validation, StaticDropLaplacePressure) {
       lastThird);
 }
 
+// Zero-g meniscus (input/tank/meniscus_cylinder.yaml): a viscous liquid (Ohnesorge number
+// 0.12) half fills an upright cylinder R = 10 mm with a contact angle of 60 degrees,
+// released flat. Its equilibrium is a spherical cap of radius R / cos(theta), so
+// p_gas - p_liquid = 2 sigma cos(theta) / R = 7 Pa. The jump converges at first order (the
+// wall normal of the embedded curved wall, WallWetting): measured -13.4 % at 8 cells per
+// radius, -8.1 % at 16 (jobs/validation), steady from 0.25 s on; the bound is 20 % at 8
+// cells. A wrong sign of the angle or the neutral fill would give -200 % or -100 %. By
+// 0.25 s the liquid must have settled: speeds below 1e-2 of the capillary speed
+// sqrt(sigma / (rho R)) = 0.084 m/s (the release from flat moves the liquid at ~0.1 of it
+// in the first 0.03 s; measured 4.6e-3 at 0.25 s, the spurious currents at the contact
+// line, a capillary number mu |u| / sigma of 6e-4).
+TEST(Validation, ZeroGravityMeniscusMeetsTheContactAngle) {
+  const double radius = 0.01, length = 0.04, theta = 60.0 * pi / 180.0, end = 0.25;
+  const FluidPair fluids{1000.0, 0.1, 1.0, 1.8e-5, 0.07};
+  CfdSettings cfg;
+  cfg.cellSize = radius / 8.0;
+  cfg.contactAngle = theta;
+  InitialSurface flat;  // in zero g: settled along -z
+  flat.specificForce = Vec3::UnitZ();
+  const double volume = 0.5 * pi * radius * radius * length;
+  TankFlowSolver s(MPI_COMM_WORLD, TankShape::cylinder(radius, length), fluids, volume, cfg, flat,
+                   0.0);
+  const TankKinematics zeroG = still(Vec3::Zero(), 0.0);
+  s.initialisePressure(zeroG);
+  TankKinematics begin = zeroG;
+  while (s.time() < end) {
+    TankKinematics stop = begin;
+    stop.time = std::min(end, s.time() + 0.01);
+    s.advance(begin, stop);
+    begin = stop;
+  }
+  // Away from the surface, which lies within z = +-3 mm of mid-height.
+  const double band = 0.005;
+  const double jump =
+      meanPressure(s, [&](const Vec3& x, double c) { return x.z() > band && c < 1e-3; }) -
+      meanPressure(s, [&](const Vec3& x, double c) { return x.z() < -band && c > 1.0 - 1e-3; });
+  const double expected = 2.0 * fluids.surfaceTension * std::cos(theta) / radius;
+  const double speed =
+      maxSpeed(s) / std::sqrt(fluids.surfaceTension / (fluids.liquidDensity * radius));
+  EXPECT_NEAR(jump, expected, 0.2 * expected);
+  EXPECT_LT(speed, 1e-2);
+  report(
+      "zero-g meniscus at t = %.2f s: p_gas - p_liquid %.4f Pa (theory %.4f, %+.2f %%), "
+      "max|u| / sqrt(sigma / (rho R)) %.2e\n",
+      s.time(), jump, expected, 100.0 * (jump / expected - 1.0), speed);
+}
+
 // Spin-up to rigid rotation (seed 2 Eqs. 1-3): a cylinder R = 0.2 m spun up to 6 rad/s in
 // 0.5 s under g; a viscous liquid (glycerol-like, nu = 8e-4 m^2/s, Greenspan-Howard spin-up
 // time depth / sqrt(nu Omega) = 1.4 s for 0.1 m of it) is close to rigid rotation by
@@ -216,6 +274,7 @@ TEST(Validation, SpinUpReachesSeed2Paraboloid) {
   const FluidPair fluids{1260.0, 1.0, 1.0, 1.8e-5, 0.063};
   CfdSettings cfg;
   cfg.cellSize = h;
+  cfg.contactAngle = neutralAngle;
   InitialSurface flat;
   flat.specificForce = Vec3(0.0, 0.0, g);
   const double volume = pi * radius * radius * depth;
