@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <utility>
 
 #include "core/Errors.hpp"
 
@@ -18,22 +19,53 @@ inline double muscl(double upstream, double donor, double downstream) {
   return donor + 0.5 * vanLeer(donor - upstream, downstream - donor);
 }
 
-/// Harmonic mean of the viscosities of the fluid cells around an edge: across an interface
-/// the shear stress is continuous, so the thinner fluid governs (and an edge touching
-/// liquid does not lend the liquid's viscosity to a gas face, which would make the explicit
-/// limit collapse). Solid cells carry no viscosity of their own and are left out, so that a
-/// wall shears the fluid next to it with that fluid's viscosity.
-template <class Cells>
-double edgeViscosity(const Cells& cells, const FlowFields& f) {
-  double inverse = 0.0;
-  int fluid = 0;
-  for (const auto& x : cells) {
-    if (!(f.volume(x.i, x.j, x.k) > 0.0)) continue;
-    inverse += 1.0 / f.mu(x.i, x.j, x.k);
-    ++fluid;
+/// Harmonic means of the viscosities of the fluid cells around the cell edges: across an
+/// interface the shear stress is continuous, so the thinner fluid governs (and an edge
+/// touching liquid does not lend the liquid's viscosity to a gas face, which would make the
+/// explicit limit collapse). Solid cells carry no viscosity of their own and are left out,
+/// so that a wall shears the fluid next to it with that fluid's viscosity. Computed once per
+/// step for the three orientations of edges (each edge serves the shear stress of two
+/// velocity components, on both sides).
+class EdgeViscosities {
+ public:
+  EdgeViscosities(const FlowFields& f, const IndexBox& owned)
+      : region_(owned.grown(1)),
+        edges_{Field3<double>(region_), Field3<double>(region_), Field3<double>(region_)} {
+    const IndexBox cells = owned.grown(2);
+    Field3<double> inverse(cells);  // 1/mu in fluid cells, 0 in solid ones
+    Field3<double> fluid(cells);
+    forEachCell(cells, [&](int i, int j, int k) {
+      const bool open = f.volume(i, j, k) > 0.0;
+      inverse(i, j, k) = open ? 1.0 / f.mu(i, j, k) : 0.0;
+      fluid(i, j, k) = open ? 1.0 : 0.0;
+    });
+    for (int d = 0; d < 3; ++d) {
+      const int e = (d + 1) % 3;
+      Field3<double>& edge = edges_[static_cast<std::size_t>(3 - d - e)];
+      const std::array<int, 3> sd = unitOffset(d), se = unitOffset(e);
+      forEachCell(region_, [&](int i, int j, int k) {
+        double sum = 0.0, count = 0.0;
+        for (const auto& [a, b] : {std::pair{0, 0}, {1, 0}, {0, 1}, {1, 1}}) {
+          const int x = i - a * sd[0] - b * se[0], y = j - a * sd[1] - b * se[1],
+                    z = k - a * sd[2] - b * se[2];
+          sum += inverse(x, y, z);
+          count += fluid(x, y, z);
+        }
+        edge(i, j, k) = count > 0.0 ? count / sum : 0.0;
+      });
+    }
   }
-  return fluid > 0 ? fluid / inverse : 0.0;
-}
+  /// Viscosity on the edge shared by the cells x, x - e_d, x + e_e and x - e_d + e_e
+  /// (d != e); stored at the cell of that set with the higher index along both axes.
+  [[nodiscard]] double at(int d, int e, int i, int j, int k) const {
+    const std::array<int, 3> se = unitOffset(e);
+    return edges_[static_cast<std::size_t>(3 - d - e)](i + se[0], j + se[1], k + se[2]);
+  }
+
+ private:
+  IndexBox region_;
+  std::array<Field3<double>, 3> edges_;
+};
 
 /// Mass and momentum transported through the faces of one control volume, per unit area
 /// and time, summed as out minus in.
@@ -53,8 +85,9 @@ struct Face {
 class FaceStencil {
  public:
   /// rhoBefore: the cell densities at the start of the step (the control volumes' mass).
-  FaceStencil(const FlowFields& f, const GhostedField& rhoBefore, int d)
-      : f_(f), rho0_(rhoBefore), d_(d) {}
+  FaceStencil(const FlowFields& f, const GhostedField& rhoBefore, const EdgeViscosities& edges,
+              int d)
+      : f_(f), rho0_(rhoBefore), edges_(edges), d_(d) {}
 
   [[nodiscard]] double u(int comp, const Face& x) const {
     return f_.u[static_cast<std::size_t>(comp)](x.i, x.j, x.k);
@@ -120,9 +153,9 @@ class FaceStencil {
     for (int e = 0; e < 3; ++e) {
       if (e == d_) continue;
       const Face up = F.moved(e, 1), leftUp = left.moved(e, 1);
-      const Face down = F.moved(e, -1), leftDown = left.moved(e, -1);
-      const double muHigh = edgeViscosity(std::array<Face, 4>{F, left, up, leftUp}, f_);
-      const double muLow = edgeViscosity(std::array<Face, 4>{F, left, down, leftDown}, f_);
+      const Face down = F.moved(e, -1);
+      const double muHigh = edges_.at(d_, e, F.i, F.j, F.k);
+      const double muLow = edges_.at(d_, e, down.i, down.j, down.k);
       const double tauHigh = muHigh * ((u(d_, up) - u(d_, F)) + (u(e, up) - u(e, leftUp))) / h;
       const double tauLow = muLow * ((u(d_, F) - u(d_, down)) + (u(e, F) - u(e, left))) / h;
       sum += tauHigh - tauLow;
@@ -144,6 +177,7 @@ class FaceStencil {
  private:
   const FlowFields& f_;
   const GhostedField& rho0_;
+  const EdgeViscosities& edges_;
   int d_;
 };
 
@@ -155,9 +189,11 @@ void predictMomentum(const FlowFields& fields, const UniformGrid& grid, const In
   const Vec3& f = in.kinematics.specificForce;
   const Vec3& w = in.kinematics.omega;
   const Vec3& wdot = in.kinematics.omegaDot;
+  const EdgeViscosities edges(fields, owned);
   for (int d = 0; d < 3; ++d) {
     const auto ud = static_cast<std::size_t>(d);
-    const FaceStencil s(fields, in.densityBefore != nullptr ? *in.densityBefore : fields.rho, d);
+    const FaceStencil s(fields, in.densityBefore != nullptr ? *in.densityBefore : fields.rho, edges,
+                        d);
     const Array3<const double> aperture = fields.aperture[ud].view();
     Array3<double> out = uStar[ud].view();
     forEachCell(owned, [&](int i, int j, int k) {

@@ -48,6 +48,7 @@ PressureSolver::PressureSolver(const TankDomain& domain, const GhostedField& ope
   SLOSH6_PETSC(DMCreateGlobalVector(dm, rhs_.out()));
   SLOSH6_PETSC(VecDuplicate(rhs_.get(), solution_.out()));
   SLOSH6_PETSC(VecDuplicate(rhs_.get(), nullVector_.out()));
+  SLOSH6_PETSC(VecDuplicate(rhs_.get(), previous_.out()));
   SLOSH6_PETSC(VecSet(solution_.get(), 0.0));
   {
     VecWriteArray v(nullVector_.get());
@@ -164,6 +165,14 @@ PressureSolveStats PressureSolver::solve(const std::array<GhostedField, 3>& beta
   b.toGlobal(rhs_.get());
   SLOSH6_PETSC(MatNullSpaceRemove(nullSpace_.get(), rhs_.get()));
   p.toGlobal(solution_.get());
+  if (havePrevious_) {
+    // previous <- 2 p - previous (the guess), then swapped: solution = guess, previous = p.
+    SLOSH6_PETSC(VecAXPBY(previous_.get(), 2.0, -1.0, solution_.get()));
+    SLOSH6_PETSC(VecSwap(previous_.get(), solution_.get()));
+  } else {
+    SLOSH6_PETSC(VecCopy(solution_.get(), previous_.get()));
+    havePrevious_ = true;
+  }
   SLOSH6_PETSC(KSPSolve(ksp_.get(), rhs_.get(), solution_.get()));
   KSPConvergedReason reason = KSP_CONVERGED_ITERATING;
   SLOSH6_PETSC(KSPGetConvergedReason(ksp_.get(), &reason));

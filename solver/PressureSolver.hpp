@@ -16,6 +16,10 @@
  * -pressure_mg_levels_ksp_type richardson). The preconditioner is set
  * up once and reused across steps while it still converges fast: it is rebuilt when the
  * iteration count exceeds `rebuildFactor` times the count right after the last set-up.
+ * Initial guess: the linear extrapolation 2 p^n - p^{n-1} of the last two solutions (the
+ * pressure varies smoothly from step to step): on the rectangular tank at 64 x 32 x 64
+ * cells 10.4 iterations per step instead of 11.1 from p^n alone. The history is dropped
+ * when the flow is restored to a saved state.
  */
 #include <array>
 
@@ -43,6 +47,9 @@ class PressureSolver {
   PressureSolveStats solve(const std::array<GhostedField, 3>& beta, const GhostedField& b,
                            GhostedField& p);
 
+  /// Forget the previous solutions (the next guess is the given p alone).
+  void forgetHistory() { havePrevious_ = false; }
+
   /// Mark a cell as part of the fluid for the operator (open volume and an open face).
   [[nodiscard]] bool isFluid(int i, int j, int k) const;
 
@@ -56,7 +63,8 @@ class PressureSolver {
   double rebuildFactor_;
   MatHandle matrix_;
   KspHandle ksp_;
-  VecHandle rhs_, solution_, nullVector_;
+  VecHandle rhs_, solution_, nullVector_, previous_;
+  bool havePrevious_ = false;  ///< previous_ holds the solution before the last one
   NullSpaceHandle nullSpace_;
   int baselineIterations_ = -1;
   bool rebuildNext_ = true;

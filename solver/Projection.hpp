@@ -27,6 +27,10 @@ class Projection {
   /// fields.u <- projected uStar (ghosts updated); fields.p updated.
   ProjectionResult project(FlowFields& fields, FaceFields& uStar, double dt);
 
+  /// The pressure history of the solver's initial guess no longer applies (a restored or
+  /// re-initialised state).
+  void forgetHistory() { solver_.forgetHistory(); }
+
  private:
   const TankDomain& domain_;
   PressureSolver solver_;

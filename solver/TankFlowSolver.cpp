@@ -250,6 +250,7 @@ void TankFlowSolver::initialisePressure(const TankKinematics& start) {
   const double dt = stableTimeStep();
   predictMomentum(f, grid(), owned, {start, dt, fluids_.surfaceTension}, *uStar_);
   (void)projection_->project(f, *uStar_, dt);
+  projection_->forgetHistory();
   for (GhostedField& u : f.u) u.fill(0.0);
   integrate();
 }
@@ -305,6 +306,7 @@ void TankFlowSolver::restore(std::span<const double> saved) {
   unpack(f.c);
   for (GhostedField& u : f.u) unpack(u);
   unpack(f.p);
+  projection_->forgetHistory();
   wetting_->fill(f.c);
   updateProperties();
   integrate();

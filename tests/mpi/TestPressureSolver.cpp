@@ -110,10 +110,23 @@ TEST(PressureSolver, SolvesVariableCoefficientNeumannProblem) {
   double global[2] = {residual, norm}, out[2] = {0, 0};
   MPI_Allreduce(global, out, 2, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
   EXPECT_LT(out[0], 1e-7 * out[1]);
-  // A second solve from the converged answer reuses the preconditioner and takes few steps.
+  // A second solve from the converged answer alone (no extrapolation) reuses the
+  // preconditioner and takes few steps.
+  solver.forgetHistory();
   const PressureSolveStats again = solver.solve(beta, b, p);
   EXPECT_FALSE(again.preconditionerRebuilt);
   EXPECT_LE(again.iterations, 2);
+  // Right sides growing linearly, 2 b then 3 b: the last solution is the linear
+  // extrapolation of the two before it, so its initial guess is already converged and it
+  // takes few steps too (from 2 p alone the residual would have to fall by 1e-10 / 3).
+  const auto scaleRightSide = [&](double factor) {
+    for (double& v : b.field().values()) v *= factor;
+  };
+  scaleRightSide(2.0);
+  (void)solver.solve(beta, b, p);
+  scaleRightSide(1.5);
+  const PressureSolveStats extrapolated = solver.solve(beta, b, p);
+  EXPECT_LE(extrapolated.iterations, 2);
 }
 
 }  // namespace
