@@ -2,6 +2,8 @@
 // equations and the sources.
 #include "WallWetting.hpp"
 
+#include <mpi.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -78,6 +80,9 @@ WallWetting::WallWetting(const TankDomain& domain, const GhostedField& volume, d
     });
     for (const Cell& x : cells) depth_(x[0], x[1], x[2]) = static_cast<double>(l);
     depth_.updateGhosts();
+    int here = cells.empty() ? 0 : 1, anywhere = 0;
+    MPI_Allreduce(&here, &anywhere, 1, MPI_INT, MPI_MAX, domain.comm());
+    layerExists_[static_cast<std::size_t>(l - 1)] = anywhere != 0;
   }
   if (isNeutral()) return;
   // Wall cells and their normals: computed by their owners, exchanged.
@@ -120,7 +125,6 @@ bool WallWetting::isNeutral() const {
 }
 
 void WallWetting::fill(GhostedField& c) {
-  c.updateGhosts();
   fillNeutral(c);
   if (isNeutral()) return;
   findPlanes(c);
@@ -129,6 +133,7 @@ void WallWetting::fill(GhostedField& c) {
 
 void WallWetting::fillNeutral(GhostedField& c) const {
   for (int l = 1; l <= layers; ++l) {
+    if (!layerExists_[static_cast<std::size_t>(l - 1)]) break;  // nor any deeper one
     const auto previous = static_cast<double>(l - 1);
     for (const Cell& x : layer_[static_cast<std::size_t>(l - 1)]) {
       double sum = 0.0;

@@ -68,8 +68,9 @@ class WallWetting {
   /// contactAngle in radians, in [0, pi].
   WallWetting(const TankDomain& domain, const GhostedField& volume, double contactAngle);
 
-  /// Fill c in the solid cells of the first `layers` layers and beyond the grid; c's ghosts
-  /// are current after.
+  /// Fill c in the solid cells of the first `layers` layers and beyond the grid. c's ghosts
+  /// must be current before (the layers read them) and are current after; layers that
+  /// no rank has (a box tank filling the grid has none) cost no exchange.
   void fill(GhostedField& c);
 
   [[nodiscard]] double contactAngle() const { return angle_; }
@@ -98,6 +99,7 @@ class WallWetting {
   const TankDomain* domain_;
   double angle_;
   std::array<std::vector<Cell>, layers> layer_;  ///< owned solid cells, by layer
+  std::array<bool, layers> layerExists_{};       ///< the layer has cells on some rank
   GhostedField depth_;                           ///< layer index; 0 fluid, -1 not reached
   GhostedField isWall_;                          ///< 1 on wall cells (ghosted box)
   std::array<GhostedField, 3> wallNormal_;       ///< n_w on wall cells, unit

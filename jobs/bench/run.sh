@@ -8,7 +8,8 @@
 # OUTPUT_DIR/results.md and OUTPUT_DIR/results.json: cell-steps per second per core,
 # seconds per step by phase, pressure iterations per step, peak memory per cell, and for
 # the box the slosh period (fit of the wall elevation) and its decay rate.
-# SLOSH6_BENCH_QUICK=1 runs only the smaller grids.
+# SLOSH6_BENCH_QUICK=1 runs only the smaller grids; SLOSH6_BENCH_BOX and
+# SLOSH6_BENCH_CAPSULE choose the grids ("32 64", "96", "" for none).
 set -euo pipefail
 source "$(dirname "$0")/../setup.sh"
 out=${1:-$SLOSH6_ROOT/out/bench}
@@ -23,8 +24,8 @@ run() {  # name ranks deck overrides...
     --output "$dir" 2>&1 | tail -2 >&2
   runs+=("$dir")
 }
-sizes_box=(32 64)
-sizes_capsule=(32 64 96)
+read -r -a sizes_box <<< "${SLOSH6_BENCH_BOX-32 64}"
+read -r -a sizes_capsule <<< "${SLOSH6_BENCH_CAPSULE-32 64 96}"
 if [ "${SLOSH6_BENCH_QUICK:-0}" = 1 ]; then sizes_box=(32); sizes_capsule=(32); fi
 for n in "${sizes_box[@]}"; do
   for ranks in 1 2; do
