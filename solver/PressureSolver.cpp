@@ -1,6 +1,7 @@
 #include "PressureSolver.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <string>
 
 namespace slosh6 {
@@ -13,6 +14,12 @@ constexpr PetscInt maxIterations = 2000;
 constexpr int coarsestCells = 2;
 /// Deepest hierarchy tried.
 constexpr int maxLevels = 6;
+/// Diagonal of the rows of non-fluid cells relative to the smallest fluid diagonal. The
+/// rows are decoupled (p = 0 there), but the Galerkin coarse operators sum them into the
+/// coarse cells that straddle a wall, where a diagonal of the fluid's scale (or larger:
+/// 1 against 1/rho_liquid) acts as a Dirichlet condition and spoils the coarse correction.
+/// At this fraction it adds at most 8e-6 of a coarse diagonal per level.
+constexpr double solidDiagonalFraction = 1e-6;
 
 /// Levels of geometric multigrid the grid allows: each coarsening halves every axis.
 int multigridLevels(const std::array<int, 3>& n) {
@@ -49,6 +56,7 @@ PressureSolver::PressureSolver(const TankDomain& domain, const GhostedField& ope
   SLOSH6_PETSC(VecDuplicate(rhs_.get(), solution_.out()));
   SLOSH6_PETSC(VecDuplicate(rhs_.get(), nullVector_.out()));
   SLOSH6_PETSC(VecDuplicate(rhs_.get(), previous_.out()));
+  SLOSH6_PETSC(VecDuplicate(rhs_.get(), fluidMask_.out()));
   SLOSH6_PETSC(VecSet(solution_.get(), 0.0));
   {
     VecWriteArray v(nullVector_.get());
@@ -62,6 +70,7 @@ PressureSolver::PressureSolver(const TankDomain& domain, const GhostedField& ope
       }
     }
   }
+  SLOSH6_PETSC(VecCopy(nullVector_.get(), fluidMask_.get()));
   SLOSH6_PETSC(VecNormalize(nullVector_.get(), nullptr));
   Vec basis = nullVector_.get();
   SLOSH6_PETSC(MatNullSpaceCreate(domain.comm(), PETSC_FALSE, 1, &basis, nullSpace_.out()));
@@ -79,14 +88,26 @@ PressureSolver::PressureSolver(const TankDomain& domain, const GhostedField& ope
     SLOSH6_PETSC(PCSetType(pc, PCMG));
     SLOSH6_PETSC(PCMGSetLevels(pc, levels, nullptr));
     SLOSH6_PETSC(PCMGSetGalerkin(pc, PC_MG_GALERKIN_BOTH));
-    // Chebyshev smoothers: PETSc's eigenvalue estimate (from a random vector, so it depends
-    // on the decomposition) can undershoot with cut cells enough to make the smoother, and
-    // CG's preconditioner, indefinite. A 20 % margin on the largest eigenvalue (PETSc's
-    // default is 10 %) keeps it positive.
+    // W-cycles with one Chebyshev-Jacobi sweep before and after on every level: with the
+    // piecewise-constant transfers the V-cycle's coarse corrections fall short, and the
+    // W-cycle's extra coarse visits cost little in 3D (measured, 20 steps of the capsule
+    // at 64 x 64 x 88 cells: 241 ms per solve against 507 with V-cycles of two
+    // Chebyshev-SOR sweeps, 12.0 against 10.8 iterations; rectangular tank 64 x 32 x 64:
+    // 88 against 157 ms). Jacobi, unlike SOR, gives the same smoother on any decomposition.
+    SLOSH6_PETSC(PCMGSetCycleType(pc, PC_MG_CYCLE_W));
+    defaultOption("-pressure_mg_levels_pc_type", "jacobi");
+    defaultOption("-pressure_mg_levels_ksp_max_it", "1");
+    // PETSc's eigenvalue estimate for the Chebyshev smoother (from a random vector, so it
+    // depends on the decomposition) can undershoot with cut cells enough to make the
+    // smoother, and CG's preconditioner, indefinite. A 20 % margin on the largest
+    // eigenvalue (PETSc's default is 10 %) keeps it positive.
     defaultOption("-pressure_mg_levels_ksp_chebyshev_esteig", "0,0.1,0,1.2");
-    // The coarsest Galerkin operator of a tank without solid cells is singular (pure
-    // Neumann): LU breaks down on it, a pseudo-inverse (a few dozen unknowns) does not.
-    defaultOption("-pressure_mg_coarse_pc_type", "svd");
+    // The coarsest Galerkin operator is singular (pure Neumann on the fluid cells): LU with
+    // its zero pivot shifted solves it up to the constant. (A pseudo-inverse by SVD does the
+    // same but is dense: at the capsule's 11 x 11 x 16 coarsest level of 88 x 88 x 128
+    // cells it took 20 s to set up and half of each multigrid cycle.)
+    defaultOption("-pressure_mg_coarse_pc_type", "lu");
+    defaultOption("-pressure_mg_coarse_pc_factor_shift_type", "nonzero");
   } else {
     SLOSH6_PETSC(PCSetType(pc, PCGAMG));
   }
@@ -108,8 +129,30 @@ bool PressureSolver::isFluid(int i, int j, int k) const {
   return false;
 }
 
+double PressureSolver::smallestFluidDiagonal(const std::array<GhostedField, 3>& beta) const {
+  double local = std::numeric_limits<double>::infinity();
+  const IndexBox& o = domain_.owned();
+  for (int k = o.start[2]; k < o.start[2] + o.size[2]; ++k) {
+    for (int j = o.start[1]; j < o.start[1] + o.size[1]; ++j) {
+      for (int i = o.start[0]; i < o.start[0] + o.size[0]; ++i) {
+        if (!isFluid(i, j, k)) continue;
+        double diagonal = 0.0;
+        for (int d = 0; d < 3; ++d) {
+          const Array3<const double> b = beta[static_cast<std::size_t>(d)].view();
+          diagonal += b(i, j, k) + b.shifted(i, j, k, d, 1);
+        }
+        local = std::min(local, diagonal);
+      }
+    }
+  }
+  double global = local;
+  MPI_Allreduce(&local, &global, 1, MPI_DOUBLE, MPI_MIN, domain_.comm());
+  return global;
+}
+
 void PressureSolver::assemble(const std::array<GhostedField, 3>& beta) {
   Mat a = matrix_.get();
+  const double solidDiagonal = solidDiagonalFraction * smallestFluidDiagonal(beta);
   const IndexBox& o = domain_.owned();
   for (int k = o.start[2]; k < o.start[2] + o.size[2]; ++k) {
     for (int j = o.start[1]; j < o.start[1] + o.size[1]; ++j) {
@@ -135,7 +178,7 @@ void PressureSolver::assemble(const std::array<GhostedField, 3>& beta) {
           }
         }
         cols[static_cast<std::size_t>(count)] = row;
-        values[static_cast<std::size_t>(count++)] = fluid ? diagonal : 1.0;
+        values[static_cast<std::size_t>(count++)] = fluid ? diagonal : solidDiagonal;
         SLOSH6_PETSC(
             MatSetValuesStencil(a, 1, &row, count, cols.data(), values.data(), INSERT_VALUES));
       }
@@ -174,6 +217,8 @@ PressureSolveStats PressureSolver::solve(const std::array<GhostedField, 3>& beta
     havePrevious_ = true;
   }
   SLOSH6_PETSC(KSPSolve(ksp_.get(), rhs_.get(), solution_.get()));
+  // The decoupled non-fluid rows keep what the coarse corrections put there: p = 0 there.
+  SLOSH6_PETSC(VecPointwiseMult(solution_.get(), solution_.get(), fluidMask_.get()));
   KSPConvergedReason reason = KSP_CONVERGED_ITERATING;
   SLOSH6_PETSC(KSPGetConvergedReason(ksp_.get(), &reason));
   PetscInt its = 0;

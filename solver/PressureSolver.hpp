@@ -4,13 +4,14 @@
  *   sum over the faces f of cell c of  beta_f (p_c - p_nb(f)) = b_c,
  *   beta_f = A_f / rho_f   (face aperture over face density),
  * i.e. -h div(A/rho grad p) = b, on the fluid cells of one tank (cells with open volume
- * and at least one open face; other rows are the identity with b = 0). The operator is
+ * and at least one open face; other rows are decoupled, with b = 0 and p = 0). The operator is
  * symmetric positive semi-definite with the constant on the fluid cells as its null
  * space (closed tank: pure Neumann), which is attached to the matrix and removed from b.
  *
  * Solved with PETSc KSP on the tank's DMDA: CG preconditioned by geometric multigrid on
- * the DMDA hierarchy (PCMG, piecewise-constant transfer, Galerkin coarse operators; as
- * many levels as the grid halves into, at least 3) or, on grids that do not coarsen,
+ * the DMDA hierarchy (PCMG, piecewise-constant transfer, Galerkin coarse operators, W-cycles
+ * with one Chebyshev-Jacobi sweep, LU on the coarsest level; as many levels as the grid
+ * halves into, at least 3) or, on grids that do not coarsen,
  * algebraic multigrid (GAMG). Every choice can be changed through PETSc options with the
  * prefix `pressure_` (e.g. -pressure_pc_type hypre, -pressure_pc_type gamg,
  * -pressure_mg_levels_ksp_type richardson). The preconditioner is set
@@ -55,6 +56,7 @@ class PressureSolver {
 
  private:
   void assemble(const std::array<GhostedField, 3>& beta);
+  [[nodiscard]] double smallestFluidDiagonal(const std::array<GhostedField, 3>& beta) const;
   [[nodiscard]] bool nearRoundOff(double residual) const;
 
   const TankDomain& domain_;
@@ -63,7 +65,7 @@ class PressureSolver {
   double rebuildFactor_;
   MatHandle matrix_;
   KspHandle ksp_;
-  VecHandle rhs_, solution_, nullVector_, previous_;
+  VecHandle rhs_, solution_, nullVector_, previous_, fluidMask_;  ///< mask: 1 on fluid cells
   bool havePrevious_ = false;  ///< previous_ holds the solution before the last one
   NullSpaceHandle nullSpace_;
   int baselineIterations_ = -1;

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "FlowFields.hpp"
 #include "PressureSolver.hpp"
 
 namespace slosh6 {
@@ -127,6 +128,65 @@ TEST(PressureSolver, SolvesVariableCoefficientNeumannProblem) {
   scaleRightSide(1.5);
   const PressureSolveStats extrapolated = solver.solve(beta, b, p);
   EXPECT_LE(extrapolated.iterations, 2);
+}
+
+/// Sphere of fluid cells (centre inside radius 0.45 of the unit cube's centre; faces open
+/// between two fluid cells) in a solid shell, liquid (rho 1000) below z = 0.5 and gas
+/// (rho 1) above: the cut-cell tank's operator without the cut cells. Returns the
+/// iterations of CG to the default relative tolerance from a zero guess, with a smooth
+/// manufactured right side, and checks that the solution is zero in the solid cells.
+int sphereIterations(int n) {
+  const TankDomain domain(MPI_COMM_WORLD, cube(n), 3);
+  const UniformGrid& grid = domain.grid();
+  const IndexBox& g = domain.ghosted();
+  const auto fluid = [&](int i, int j, int k) {
+    const Vec3 x = grid.cellCentre(i, j, k) - Vec3(0.5, 0.5, 0.5);
+    constexpr double radius = 0.45;
+    return i >= 0 && j >= 0 && k >= 0 && i < n && j < n && k < n && x.norm() < radius;
+  };
+  GhostedField volume(domain), exact(domain), b(domain), p(domain);
+  std::array<GhostedField, 3> apertures{GhostedField(domain), GhostedField(domain),
+                                        GhostedField(domain)};
+  std::array<GhostedField, 3> beta{GhostedField(domain), GhostedField(domain),
+                                   GhostedField(domain)};
+  forEachCell(g, [&](int i, int j, int k) {
+    volume(i, j, k) = fluid(i, j, k) ? 1.0 : 0.0;
+    const Vec3 x = grid.cellCentre(i, j, k);
+    exact(i, j, k) = std::cos(3.0 * x.x()) * std::sin(2.0 * x.y() + x.z());
+    for (int d = 0; d < 3; ++d) {
+      std::array<int, 3> low{i, j, k};
+      low[static_cast<std::size_t>(d)] -= 1;
+      const bool open = fluid(i, j, k) && fluid(low[0], low[1], low[2]);
+      const double z = grid.faceCentre(d, i, j, k).z();
+      apertures[static_cast<std::size_t>(d)](i, j, k) = open ? 1.0 : 0.0;
+      beta[static_cast<std::size_t>(d)](i, j, k) = open ? 1.0 / (z < 0.5 ? 1000.0 : 1.0) : 0.0;
+    }
+  });
+  constexpr double defaultTolerance = 1e-7;  // the deck's pressure_tolerance default
+  PressureSolver solver(domain, volume, apertures, defaultTolerance, 1.5);
+  forEachCell(domain.owned(), [&](int i, int j, int k) {
+    b(i, j, k) = solver.isFluid(i, j, k) ? applyAt(beta, exact, i, j, k) : 0.0;
+  });
+  const PressureSolveStats s = solver.solve(beta, b, p);
+  double solid = 0.0;
+  forEachCell(domain.owned(), [&](int i, int j, int k) {
+    if (!solver.isFluid(i, j, k)) solid = std::max(solid, std::abs(p(i, j, k)));
+  });
+  EXPECT_EQ(solid, 0.0) << "pressure left in the solid cells at n = " << n;
+  return s.iterations;
+}
+
+TEST(PressureSolver, IterationsGrowSlowlyWithTheGridInASolidShell) {
+  // An optimal multigrid's convergence factor does not depend on the grid; with the
+  // piecewise-constant transfers of the DMDA hierarchy it degrades slowly: the sphere at
+  // 16, 32 and 64 cells across (4 to 6 levels) takes 16, 20 and 23 iterations (1.44x for
+  // 64x the cells). With the solid rows as the identity (1 against 1/rho = 1e-3 in the
+  // liquid) the Galerkin coarse operators pinned the pressure at the walls and the same
+  // grids took 24, 33 and 50 (2.1x); the bound lies between the two.
+  constexpr double allowedGrowth = 1.6;
+  const int coarse = sphereIterations(16);
+  const int fine = sphereIterations(64);
+  EXPECT_LE(fine, allowedGrowth * coarse);
 }
 
 }  // namespace
