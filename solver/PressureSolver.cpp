@@ -105,9 +105,12 @@ PressureSolver::PressureSolver(const TankDomain& domain, const GhostedField& ope
     // The coarsest Galerkin operator is singular (pure Neumann on the fluid cells): LU with
     // its zero pivot shifted solves it up to the constant. (A pseudo-inverse by SVD does the
     // same but is dense: at the capsule's 11 x 11 x 16 coarsest level of 88 x 88 x 128
-    // cells it took 20 s to set up and half of each multigrid cycle.)
-    defaultOption("-pressure_mg_coarse_pc_type", "lu");
-    defaultOption("-pressure_mg_coarse_pc_factor_shift_type", "nonzero");
+    // cells it took 20 s to set up and half of each multigrid cycle.) Every rank solves the
+    // whole coarsest problem (PCREDUNDANT): a distributed LU there took 30 % of the solve
+    // on two ranks.
+    defaultOption("-pressure_mg_coarse_pc_type", "redundant");
+    defaultOption("-pressure_mg_coarse_redundant_pc_type", "lu");
+    defaultOption("-pressure_mg_coarse_redundant_pc_factor_shift_type", "nonzero");
   } else {
     SLOSH6_PETSC(PCSetType(pc, PCGAMG));
   }
