@@ -6,7 +6,10 @@ Usage:
 
 Each RUN_DIR holds summary.json (cost figures written by slosh6 tank) and tank.h5. For
 runs whose name starts with "box" the slosh period is fitted to the wall elevation and
-compared with T = 2 pi / sqrt((pi g/L) tanh(pi h/L)), L = 1 m, h = 0.5 m, g = 9.81.
+compared with T = 2 pi / sqrt((pi g/L) tanh(pi h/L)), L = 1 m, h = 0.5 m, g = 9.81, and
+with the same wave under the air of the case (two layers, Lamb 1932 art. 231):
+omega^2 = g k (rho_l - rho_g) / (rho_l coth(k h) + rho_g coth(k h_g)), k = pi/L, h_g = 0.5 m,
+rho_l = 1000, rho_g = 1 kg/m^3 (input/tank/slosh_box.yaml): 0.1 % longer.
 """
 
 import argparse
@@ -20,10 +23,21 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 from tank_validation import fit_damped, open_h5, rectangular_modes  # noqa: E402
 
 G = 9.81
+# input/tank/slosh_box.yaml: tank length and height, liquid depth, densities.
+LENGTH, HEIGHT, DEPTH = 1.0, 1.0, 0.5
+RHO_LIQUID, RHO_GAS = 1000.0, 1.0
+
+
+def two_fluid_omega():
+    """First-mode frequency of the interface between the liquid and the gas above it."""
+    k = np.pi / LENGTH
+    coth = lambda x: 1.0 / np.tanh(x)  # noqa: E731
+    return np.sqrt(G * k * (RHO_LIQUID - RHO_GAS) /
+                   (RHO_LIQUID * coth(k * DEPTH) + RHO_GAS * coth(k * (HEIGHT - DEPTH))))
 
 
 def box_slosh(run):
-    w0, w3 = rectangular_modes(1.0, 0.5)
+    w0, w3 = rectangular_modes(LENGTH, DEPTH)
     with open_h5(Path(run) / "tank.h5") as f:
         t = f["/tank/time"][:]
         y = f["/tank/wall_elevation"][: t.size, 0]
@@ -41,21 +55,24 @@ def row(run):
          "peak_bytes_per_cell": s["peak_bytes_per_cell"]}
     if Path(run).name.startswith("box"):
         period, theory, decay = box_slosh(run)
-        r.update(period=period, period_error=period / theory - 1, decay_rate=decay)
+        r.update(period=period, period_error=period / theory - 1,
+                 period_error_two_fluid=period * two_fluid_omega() / (2 * np.pi) - 1,
+                 decay_rate=decay)
     return r
 
 
 def markdown(rows):
     head = ("| run | ranks | grid | steps | wall (s) | cell-steps/s/core | its/step | ms/step: "
             "advection, curvature+tension, momentum, pressure, integrals, output | "
-            "bytes/cell | period (s) | error | decay (1/s) |")
-    lines = [head, "|" + " --- |" * 13]
+            "bytes/cell | period (s) | error | error, two fluids | decay (1/s) |")
+    lines = [head, "|" + " --- |" * 14]
     for r in rows:
         ms = r["ms_per_step"]
         split = ", ".join(f"{ms[k]:.2f}" for k in ("advection", "curvature_tension", "momentum",
                                                     "pressure", "integrals", "output"))
-        slosh = (f"{r['period']:.5f} | {100 * r['period_error']:+.3f} % | {r['decay_rate']:.4f}"
-                 if "period" in r else " | | ")
+        slosh = (f"{r['period']:.5f} | {100 * r['period_error']:+.3f} % | "
+                 f"{100 * r['period_error_two_fluid']:+.3f} % | {r['decay_rate']:.4f}"
+                 if "period" in r else " | | | ")
         lines.append(f"| {r['run']} | {r['ranks']} | {r['grid']} | {r['steps']} | {r['wall_s']:.1f} | "
                      f"{r['cell_steps_per_s_per_core']:,.0f} | {r['poisson_its_per_step']:.1f} | "
                      f"{split} | {r['peak_bytes_per_cell']:.0f} | {slosh} |")
