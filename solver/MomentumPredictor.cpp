@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstddef>
 #include <utility>
 
 #include "core/Errors.hpp"
@@ -19,6 +20,18 @@ inline double muscl(double upstream, double donor, double downstream) {
   return donor + 0.5 * vanLeer(donor - upstream, downstream - donor);
 }
 
+/// Linear addressing of a block laid out with i fastest: the neighbour along axis a is
+/// stride[a] entries away. The stencils below address every field through one index.
+struct Layout {
+  explicit Layout(const IndexBox& b)
+      : box(b), stride{1, b.size[0], static_cast<std::ptrdiff_t>(b.size[0]) * b.size[1]} {}
+  [[nodiscard]] std::ptrdiff_t at(int i, int j, int k) const {
+    return (k - box.start[2]) * stride[2] + (j - box.start[1]) * stride[1] + (i - box.start[0]);
+  }
+  IndexBox box;
+  std::array<std::ptrdiff_t, 3> stride;
+};
+
 /// Harmonic means of the viscosities of the fluid cells around the cell edges: across an
 /// interface the shear stress is continuous, so the thinner fluid governs (and an edge
 /// touching liquid does not lend the liquid's viscosity to a gas face, which would make the
@@ -29,8 +42,9 @@ inline double muscl(double upstream, double donor, double downstream) {
 class EdgeViscosities {
  public:
   EdgeViscosities(const FlowFields& f, const IndexBox& owned)
-      : region_(owned.grown(1)),
-        edges_{Field3<double>(region_), Field3<double>(region_), Field3<double>(region_)} {
+      : layout_(owned.grown(1)),
+        edges_{Field3<double>(layout_.box), Field3<double>(layout_.box),
+               Field3<double>(layout_.box)} {
     const IndexBox cells = owned.grown(2);
     Field3<double> inverse(cells);  // 1/mu in fluid cells, 0 in solid ones
     Field3<double> fluid(cells);
@@ -43,7 +57,7 @@ class EdgeViscosities {
       const int e = (d + 1) % 3;
       Field3<double>& edge = edges_[static_cast<std::size_t>(3 - d - e)];
       const std::array<int, 3> sd = unitOffset(d), se = unitOffset(e);
-      forEachCell(region_, [&](int i, int j, int k) {
+      forEachCell(layout_.box, [&](int i, int j, int k) {
         double sum = 0.0, count = 0.0;
         for (const auto& [a, b] : {std::pair{0, 0}, {1, 0}, {0, 1}, {1, 1}}) {
           const int x = i - a * sd[0] - b * se[0], y = j - a * sd[1] - b * se[1],
@@ -55,15 +69,16 @@ class EdgeViscosities {
       });
     }
   }
-  /// Viscosity on the edge shared by the cells x, x - e_d, x + e_e and x - e_d + e_e
-  /// (d != e); stored at the cell of that set with the higher index along both axes.
-  [[nodiscard]] double at(int d, int e, int i, int j, int k) const {
-    const std::array<int, 3> se = unitOffset(e);
-    return edges_[static_cast<std::size_t>(3 - d - e)](i + se[0], j + se[1], k + se[2]);
+  /// Edges of the orientation normal to the plane of axes d and e (d != e); the viscosity
+  /// on the edge shared by the cells x, x - e_d, x + e_e and x - e_d + e_e is stored at
+  /// x + e_e (the cell of that set with the higher index along both axes).
+  [[nodiscard]] const double* plane(int d, int e) const {
+    return edges_[static_cast<std::size_t>(3 - d - e)].values().data();
   }
+  [[nodiscard]] const Layout& layout() const { return layout_; }
 
  private:
-  IndexBox region_;
+  Layout layout_;
   std::array<Field3<double>, 3> edges_;
 };
 
@@ -74,65 +89,63 @@ struct Transport {
   double momentum = 0.0;
 };
 
-/// Offsets of a face (i, j, k) moved by a along axis p and b along axis q.
-struct Face {
-  int i, j, k;
-  [[nodiscard]] Face moved(int axis, int step) const {
-    return {i + (axis == 0 ? step : 0), j + (axis == 1 ? step : 0), k + (axis == 2 ? step : 0)};
-  }
-};
-
+/// The momentum stencils of the faces normal to axis d. Faces are named by the linear
+/// index n of their cell on the ghosted box that every flow field shares.
 class FaceStencil {
  public:
   /// rhoBefore: the cell densities at the start of the step (the control volumes' mass).
   FaceStencil(const FlowFields& f, const GhostedField& rhoBefore, const EdgeViscosities& edges,
               int d)
-      : f_(f), rho0_(rhoBefore), edges_(edges), d_(d) {}
+      : layout_(f.rho.field().box()),
+        u_{data(f.u[0]), data(f.u[1]), data(f.u[2])},
+        mu_(data(f.mu)),
+        rho0_(data(rhoBefore)),
+        edges_(edges),
+        d_(d) {}
 
-  [[nodiscard]] double u(int comp, const Face& x) const {
-    return f_.u[static_cast<std::size_t>(comp)](x.i, x.j, x.k);
-  }
-  [[nodiscard]] double mu(const Face& x) const { return f_.mu(x.i, x.j, x.k); }
-  /// Density of the control volume of face x at the start of the step.
-  [[nodiscard]] double rhoBefore(const Face& x) const {
-    return faceDensity(rho0_, d_, x.i, x.j, x.k);
-  }
+  [[nodiscard]] const Layout& layout() const { return layout_; }
 
-  /// Mass and momentum through the face between control volumes a and b (a the lower
-  /// along `axis`): mass flux U rho_donor, momentum flux U rho_donor phi with phi the
-  /// MUSCL velocity from a's and b's side.
-  [[nodiscard]] Transport flux(double advecting, const Face& a, const Face& b, int axis) const {
+  /// Mass and momentum through the face between control volumes a and b = a + e_axis:
+  /// mass flux U rho_donor, momentum flux U rho_donor phi with phi the MUSCL velocity from
+  /// a's and b's side.
+  [[nodiscard]] Transport flux(double advecting, std::ptrdiff_t a, int axis) const {
+    const std::ptrdiff_t b = a + step(axis);
+    const double* ud = u_[d_];
     const bool forward = advecting > 0.0;
-    const double phi = forward ? muscl(u(d_, a.moved(axis, -1)), u(d_, a), u(d_, b))
-                               : muscl(u(d_, b.moved(axis, 1)), u(d_, b), u(d_, a));
+    const double phi =
+        forward ? muscl(ud[a - step(axis)], ud[a], ud[b]) : muscl(ud[b + step(axis)], ud[b], ud[a]);
     const double mass = advecting * rhoBefore(forward ? a : b);
     return {mass, mass * phi};
   }
 
   /// div(rho u) and div(rho u u_d) on the face-centred control volume of face F.
-  [[nodiscard]] Transport divergence(const Face& F, double h) const {
+  [[nodiscard]] Transport divergence(std::ptrdiff_t F, double h) const {
     Transport sum;
     const auto add = [&](const Transport& high, const Transport& low) {
       sum.mass += high.mass - low.mass;
       sum.momentum += high.momentum - low.momentum;
     };
+    const double* ud = u_[d_];
+    const std::ptrdiff_t sd = step(d_);
     for (int e = 0; e < 3; ++e) {
+      const std::ptrdiff_t se = step(e);
       if (e == d_) {
-        const double high = 0.5 * (u(d_, F) + u(d_, F.moved(d_, 1)));
-        const double low = 0.5 * (u(d_, F.moved(d_, -1)) + u(d_, F));
-        add(flux(high, F, F.moved(d_, 1), d_), flux(low, F.moved(d_, -1), F, d_));
+        const double high = 0.5 * (ud[F] + ud[F + sd]);
+        const double low = 0.5 * (ud[F - sd] + ud[F]);
+        add(flux(high, F, d_), flux(low, F - sd, d_));
       } else {
-        const Face left = F.moved(d_, -1);  // the e-faces of the cells on either side of F
-        const double high = 0.5 * (u(e, F.moved(e, 1)) + u(e, left.moved(e, 1)));
-        const double low = 0.5 * (u(e, F) + u(e, left));
-        add(flux(high, F, F.moved(e, 1), e), flux(low, F.moved(e, -1), F, e));
+        const double* ue = u_[e];
+        const std::ptrdiff_t left = F - sd;  // the e-faces of the cells on either side of F
+        const double high = 0.5 * (ue[F + se] + ue[left + se]);
+        const double low = 0.5 * (ue[F] + ue[left]);
+        add(flux(high, F, e), flux(low, F - se, e));
       }
     }
     return {sum.mass / h, sum.momentum / h};
   }
 
   /// Velocity after transport alone: (rho^n u^n - dt div(rho u u)) / (rho^n - dt div(rho u)).
-  [[nodiscard]] double transported(const Face& F, double h, double dt) const {
+  [[nodiscard]] double transported(std::ptrdiff_t F, double h, double dt) const {
     const Transport div = divergence(F, h);
     const double rho = rhoBefore(F);
     const double mass = rho - dt * div.mass;
@@ -141,42 +154,59 @@ class FaceStencil {
           "momentum transport: a control volume lost all its mass in one step (Courant "
           "number too large for the donor-cell mass flux)");
     }
-    return (rho * u(d_, F) - dt * div.momentum) / mass;
+    return (rho * u_[d_][F] - dt * div.momentum) / mass;
   }
 
-  /// div(tau)_d on the control volume of face F (not yet divided by rho_f).
-  [[nodiscard]] double viscous(const Face& F, double h) const {
-    const Face left = F.moved(d_, -1);
-    const double tauR = 2.0 * mu(F) * (u(d_, F.moved(d_, 1)) - u(d_, F)) / h;
-    const double tauL = 2.0 * mu(left) * (u(d_, F) - u(d_, left)) / h;
+  /// div(tau)_d on the control volume of face F (not yet divided by rho_f); edge: the
+  /// index of F's cell in the edge viscosities' layout.
+  [[nodiscard]] double viscous(std::ptrdiff_t F, std::ptrdiff_t edge, double h) const {
+    const double* ud = u_[d_];
+    const std::ptrdiff_t sd = step(d_);
+    const std::ptrdiff_t left = F - sd;
+    const double tauR = 2.0 * mu_[F] * (ud[F + sd] - ud[F]) / h;
+    const double tauL = 2.0 * mu_[left] * (ud[F] - ud[left]) / h;
     double sum = tauR - tauL;
     for (int e = 0; e < 3; ++e) {
       if (e == d_) continue;
-      const Face up = F.moved(e, 1), leftUp = left.moved(e, 1);
-      const Face down = F.moved(e, -1);
-      const double muHigh = edges_.at(d_, e, F.i, F.j, F.k);
-      const double muLow = edges_.at(d_, e, down.i, down.j, down.k);
-      const double tauHigh = muHigh * ((u(d_, up) - u(d_, F)) + (u(e, up) - u(e, leftUp))) / h;
-      const double tauLow = muLow * ((u(d_, F) - u(d_, down)) + (u(e, F) - u(e, left))) / h;
+      const double* ue = u_[e];
+      const std::ptrdiff_t se = step(e);
+      const std::ptrdiff_t up = F + se, leftUp = left + se, down = F - se;
+      const double* mu = edges_.plane(d_, e);
+      const double muHigh = mu[edge + edges_.layout().stride[static_cast<std::size_t>(e)]];
+      const double muLow = mu[edge];
+      const double tauHigh = muHigh * ((ud[up] - ud[F]) + (ue[up] - ue[leftUp])) / h;
+      const double tauLow = muLow * ((ud[F] - ud[down]) + (ue[F] - ue[left])) / h;
       sum += tauHigh - tauLow;
     }
     return sum / h;
   }
 
   /// Velocity vector at face F (the other components averaged from four faces).
-  [[nodiscard]] Vec3 velocity(const Face& F) const {
+  [[nodiscard]] Vec3 velocity(std::ptrdiff_t F) const {
     Vec3 v;
-    const Face left = F.moved(d_, -1);
+    const std::ptrdiff_t left = F - step(d_);
     for (int e = 0; e < 3; ++e) {
-      v[e] = e == d_ ? u(d_, F)
-                     : 0.25 * (u(e, F) + u(e, F.moved(e, 1)) + u(e, left) + u(e, left.moved(e, 1)));
+      const double* ue = u_[e];
+      const std::ptrdiff_t se = step(e);
+      v[e] = e == d_ ? ue[F] : 0.25 * (ue[F] + ue[F + se] + ue[left] + ue[left + se]);
     }
     return v;
   }
 
  private:
-  const FlowFields& f_;
-  const GhostedField& rho0_;
+  static const double* data(const GhostedField& g) { return g.field().values().data(); }
+  [[nodiscard]] std::ptrdiff_t step(int axis) const {
+    return layout_.stride[static_cast<std::size_t>(axis)];
+  }
+  /// Density of the control volume of face n at the start of the step.
+  [[nodiscard]] double rhoBefore(std::ptrdiff_t n) const {
+    return 0.5 * (rho0_[n] + rho0_[n - step(d_)]);
+  }
+
+  Layout layout_;
+  std::array<const double*, 3> u_;
+  const double* mu_;
+  const double* rho0_;
   const EdgeViscosities& edges_;
   int d_;
 };
@@ -201,7 +231,7 @@ void predictMomentum(const FlowFields& fields, const UniformGrid& grid, const In
         out(i, j, k) = 0.0;
         return;
       }
-      const Face F{i, j, k};
+      const std::ptrdiff_t F = s.layout().at(i, j, k);
       const double rhoF = faceDensity(fields.rho, d, i, j, k);
       const Vec3 x = grid.faceCentre(d, i, j, k);
       const Vec3 body = -f - wdot.cross(x) - w.cross(w.cross(x)) - 2.0 * w.cross(s.velocity(F));
@@ -212,8 +242,9 @@ void predictMomentum(const FlowFields& fields, const UniformGrid& grid, const In
         const double kappaF = (kL != 0.0 && kR != 0.0) ? 0.5 * (kL + kR) : kL + kR;
         tension = in.surfaceTension * kappaF * (cR - cL) / h / rhoF;
       }
+      const std::ptrdiff_t edge = edges.layout().at(i, j, k);
       out(i, j, k) =
-          s.transported(F, h, in.dt) + in.dt * (s.viscous(F, h) / rhoF + body[d] + tension);
+          s.transported(F, h, in.dt) + in.dt * (s.viscous(F, edge, h) / rhoF + body[d] + tension);
     });
   }
 }
