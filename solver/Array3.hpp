@@ -6,6 +6,7 @@
  */
 #include <array>
 #include <cassert>
+#include <cstddef>
 #include <type_traits>
 #include <vector>
 
@@ -22,6 +23,16 @@ struct IndexBox {
   [[nodiscard]] std::size_t count() const {
     return static_cast<std::size_t>(size[0]) * static_cast<std::size_t>(size[1]) *
            static_cast<std::size_t>(size[2]);
+  }
+  /// Entries between neighbours along `axis` in a block over this box laid out with i
+  /// fastest.
+  [[nodiscard]] std::ptrdiff_t stride(int axis) const {
+    return axis == 0 ? 1 : (axis == 1 ? size[0] : static_cast<std::ptrdiff_t>(size[0]) * size[1]);
+  }
+  /// Position of cell (i, j, k) in such a block.
+  [[nodiscard]] std::ptrdiff_t linearIndex(int i, int j, int k) const {
+    return (static_cast<std::ptrdiff_t>(k - start[2]) * size[1] + (j - start[1])) * size[0] +
+           (i - start[0]);
   }
   /// The box grown by `g` cells on every side.
   [[nodiscard]] IndexBox grown(int g) const {
@@ -42,12 +53,7 @@ class Array3 {
 
   T& operator()(int i, int j, int k) const {
     assert(box_.contains(i, j, k));
-    const auto& s = box_.start;
-    const auto& n = box_.size;
-    return data_[(static_cast<std::size_t>(k - s[2]) * static_cast<std::size_t>(n[1]) +
-                  static_cast<std::size_t>(j - s[1])) *
-                     static_cast<std::size_t>(n[0]) +
-                 static_cast<std::size_t>(i - s[0])];
+    return data_[box_.linearIndex(i, j, k)];
   }
   /// Value at cell c offset by one cell along `axis` (0, 1, 2) times `step`.
   T& shifted(int i, int j, int k, int axis, int step) const {

@@ -20,18 +20,6 @@ inline double muscl(double upstream, double donor, double downstream) {
   return donor + 0.5 * vanLeer(donor - upstream, downstream - donor);
 }
 
-/// Linear addressing of a block laid out with i fastest: the neighbour along axis a is
-/// stride[a] entries away. The stencils below address every field through one index.
-struct Layout {
-  explicit Layout(const IndexBox& b)
-      : box(b), stride{1, b.size[0], static_cast<std::ptrdiff_t>(b.size[0]) * b.size[1]} {}
-  [[nodiscard]] std::ptrdiff_t at(int i, int j, int k) const {
-    return (k - box.start[2]) * stride[2] + (j - box.start[1]) * stride[1] + (i - box.start[0]);
-  }
-  IndexBox box;
-  std::array<std::ptrdiff_t, 3> stride;
-};
-
 /// Harmonic means of the viscosities of the fluid cells around the cell edges: across an
 /// interface the shear stress is continuous, so the thinner fluid governs (and an edge
 /// touching liquid does not lend the liquid's viscosity to a gas face, which would make the
@@ -42,9 +30,8 @@ struct Layout {
 class EdgeViscosities {
  public:
   EdgeViscosities(const FlowFields& f, const IndexBox& owned)
-      : layout_(owned.grown(1)),
-        edges_{Field3<double>(layout_.box), Field3<double>(layout_.box),
-               Field3<double>(layout_.box)} {
+      : region_(owned.grown(1)),
+        edges_{Field3<double>(region_), Field3<double>(region_), Field3<double>(region_)} {
     const IndexBox cells = owned.grown(2);
     Field3<double> inverse(cells);  // 1/mu in fluid cells, 0 in solid ones
     Field3<double> fluid(cells);
@@ -57,7 +44,7 @@ class EdgeViscosities {
       const int e = (d + 1) % 3;
       Field3<double>& edge = edges_[static_cast<std::size_t>(3 - d - e)];
       const std::array<int, 3> sd = unitOffset(d), se = unitOffset(e);
-      forEachCell(layout_.box, [&](int i, int j, int k) {
+      forEachCell(region_, [&](int i, int j, int k) {
         double sum = 0.0, count = 0.0;
         for (const auto& [a, b] : {std::pair{0, 0}, {1, 0}, {0, 1}, {1, 1}}) {
           const int x = i - a * sd[0] - b * se[0], y = j - a * sd[1] - b * se[1],
@@ -75,10 +62,10 @@ class EdgeViscosities {
   [[nodiscard]] const double* plane(int d, int e) const {
     return edges_[static_cast<std::size_t>(3 - d - e)].values().data();
   }
-  [[nodiscard]] const Layout& layout() const { return layout_; }
+  [[nodiscard]] const IndexBox& region() const { return region_; }
 
  private:
-  Layout layout_;
+  IndexBox region_;
   std::array<Field3<double>, 3> edges_;
 };
 
@@ -96,14 +83,15 @@ class FaceStencil {
   /// rhoBefore: the cell densities at the start of the step (the control volumes' mass).
   FaceStencil(const FlowFields& f, const GhostedField& rhoBefore, const EdgeViscosities& edges,
               int d)
-      : layout_(f.rho.field().box()),
+      : box_(f.rho.field().box()),
+        step_{box_.stride(0), box_.stride(1), box_.stride(2)},
         u_{data(f.u[0]), data(f.u[1]), data(f.u[2])},
         mu_(data(f.mu)),
         rho0_(data(rhoBefore)),
         edges_(edges),
         d_(d) {}
 
-  [[nodiscard]] const Layout& layout() const { return layout_; }
+  [[nodiscard]] const IndexBox& box() const { return box_; }
 
   /// Mass and momentum through the face between control volumes a and b = a + e_axis:
   /// mass flux U rho_donor, momentum flux U rho_donor phi with phi the MUSCL velocity from
@@ -158,7 +146,7 @@ class FaceStencil {
   }
 
   /// div(tau)_d on the control volume of face F (not yet divided by rho_f); edge: the
-  /// index of F's cell in the edge viscosities' layout.
+  /// index of F's cell in the edge viscosities' region.
   [[nodiscard]] double viscous(std::ptrdiff_t F, std::ptrdiff_t edge, double h) const {
     const double* ud = u_[d_];
     const std::ptrdiff_t sd = step(d_);
@@ -172,7 +160,7 @@ class FaceStencil {
       const std::ptrdiff_t se = step(e);
       const std::ptrdiff_t up = F + se, leftUp = left + se, down = F - se;
       const double* mu = edges_.plane(d_, e);
-      const double muHigh = mu[edge + edges_.layout().stride[static_cast<std::size_t>(e)]];
+      const double muHigh = mu[edge + edges_.region().stride(e)];
       const double muLow = mu[edge];
       const double tauHigh = muHigh * ((ud[up] - ud[F]) + (ue[up] - ue[leftUp])) / h;
       const double tauLow = muLow * ((ud[F] - ud[down]) + (ue[F] - ue[left])) / h;
@@ -196,14 +184,15 @@ class FaceStencil {
  private:
   static const double* data(const GhostedField& g) { return g.field().values().data(); }
   [[nodiscard]] std::ptrdiff_t step(int axis) const {
-    return layout_.stride[static_cast<std::size_t>(axis)];
+    return step_[static_cast<std::size_t>(axis)];
   }
   /// Density of the control volume of face n at the start of the step.
   [[nodiscard]] double rhoBefore(std::ptrdiff_t n) const {
     return 0.5 * (rho0_[n] + rho0_[n - step(d_)]);
   }
 
-  Layout layout_;
+  IndexBox box_;  ///< of every flow field (the domain's ghosted box)
+  std::array<std::ptrdiff_t, 3> step_;
   std::array<const double*, 3> u_;
   const double* mu_;
   const double* rho0_;
@@ -231,7 +220,7 @@ void predictMomentum(const FlowFields& fields, const UniformGrid& grid, const In
         out(i, j, k) = 0.0;
         return;
       }
-      const std::ptrdiff_t F = s.layout().at(i, j, k);
+      const std::ptrdiff_t F = s.box().linearIndex(i, j, k);
       const double rhoF = faceDensity(fields.rho, d, i, j, k);
       const Vec3 x = grid.faceCentre(d, i, j, k);
       const Vec3 body = -f - wdot.cross(x) - w.cross(w.cross(x)) - 2.0 * w.cross(s.velocity(F));
@@ -242,7 +231,7 @@ void predictMomentum(const FlowFields& fields, const UniformGrid& grid, const In
         const double kappaF = (kL != 0.0 && kR != 0.0) ? 0.5 * (kL + kR) : kL + kR;
         tension = in.surfaceTension * kappaF * (cR - cL) / h / rhoF;
       }
-      const std::ptrdiff_t edge = edges.layout().at(i, j, k);
+      const std::ptrdiff_t edge = edges.region().linearIndex(i, j, k);
       out(i, j, k) =
           s.transported(F, h, in.dt) + in.dt * (s.viscous(F, edge, h) / rhoF + body[d] + tension);
     });

@@ -33,6 +33,17 @@ int multigridLevels(const std::array<int, 3>& n) {
   return levels;
 }
 
+/// Diagonal of a fluid cell's row: the sum of its faces' coefficients.
+double fluidDiagonal(const std::array<GhostedField, 3>& beta, int i, int j, int k) {
+  double diagonal = 0.0;
+  for (int d = 0; d < 3; ++d) {
+    const Array3<const double> b = beta[static_cast<std::size_t>(d)].view();
+    diagonal += b(i, j, k);
+    diagonal += b.shifted(i, j, k, d, 1);
+  }
+  return diagonal;
+}
+
 /// Set a PETSc option unless the user gave it (command line, PETSC_OPTIONS).
 void defaultOption(const char* name, const char* value) {
   PetscBool given = PETSC_FALSE;
@@ -138,13 +149,7 @@ double PressureSolver::smallestFluidDiagonal(const std::array<GhostedField, 3>& 
   for (int k = o.start[2]; k < o.start[2] + o.size[2]; ++k) {
     for (int j = o.start[1]; j < o.start[1] + o.size[1]; ++j) {
       for (int i = o.start[0]; i < o.start[0] + o.size[0]; ++i) {
-        if (!isFluid(i, j, k)) continue;
-        double diagonal = 0.0;
-        for (int d = 0; d < 3; ++d) {
-          const Array3<const double> b = beta[static_cast<std::size_t>(d)].view();
-          diagonal += b(i, j, k) + b.shifted(i, j, k, d, 1);
-        }
-        local = std::min(local, diagonal);
+        if (isFluid(i, j, k)) local = std::min(local, fluidDiagonal(beta, i, j, k));
       }
     }
   }
@@ -167,7 +172,6 @@ void PressureSolver::assemble(const std::array<GhostedField, 3>& beta) {
         std::array<MatStencil, 7> cols{};
         std::array<PetscScalar, 7> values{};
         PetscInt count = 0;
-        double diagonal = 0.0;
         const bool fluid = isFluid(i, j, k);
         for (int d = 0; fluid && d < 3; ++d) {
           for (int side : {0, 1}) {
@@ -177,11 +181,11 @@ void PressureSolver::assemble(const std::array<GhostedField, 3>& beta) {
             (d == 0 ? nb.i : d == 1 ? nb.j : nb.k) += side == 0 ? -1 : 1;
             cols[static_cast<std::size_t>(count)] = nb;
             values[static_cast<std::size_t>(count++)] = -b;
-            diagonal += b;
           }
         }
         cols[static_cast<std::size_t>(count)] = row;
-        values[static_cast<std::size_t>(count++)] = fluid ? diagonal : solidDiagonal;
+        values[static_cast<std::size_t>(count++)] =
+            fluid ? fluidDiagonal(beta, i, j, k) : solidDiagonal;
         SLOSH6_PETSC(
             MatSetValuesStencil(a, 1, &row, count, cols.data(), values.data(), INSERT_VALUES));
       }

@@ -20,8 +20,7 @@
  * Initial guess: the linear extrapolation 2 p^n - p^{n-1} of the last two solutions (the
  * pressure varies smoothly from step to step): on the rectangular tank at 64 x 32 x 64
  * cells 10.4 iterations per step instead of 11.1 from p^n alone (V-cycles of Chebyshev-SOR).
- * The history is dropped
- * when the flow is restored to a saved state.
+ * The history is dropped when the flow is restored to a saved state.
  */
 #include <array>
 
