@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <limits>
 #include <string>
+#include <vector>
 
 namespace slosh6 {
 namespace {
@@ -62,6 +63,7 @@ PressureSolver::PressureSolver(const TankDomain& domain, const GhostedField& ope
       rebuildFactor_(rebuildFactor) {
   DM dm = domain.pressureDm();
   SLOSH6_PETSC(DMCreateMatrix(dm, matrix_.out()));
+  preallocate();
   SLOSH6_PETSC(MatSetOption(matrix_.get(), MAT_SYMMETRIC, PETSC_TRUE));
   SLOSH6_PETSC(DMCreateGlobalVector(dm, rhs_.out()));
   SLOSH6_PETSC(VecDuplicate(rhs_.get(), solution_.out()));
@@ -86,6 +88,7 @@ PressureSolver::PressureSolver(const TankDomain& domain, const GhostedField& ope
   Vec basis = nullVector_.get();
   SLOSH6_PETSC(MatNullSpaceCreate(domain.comm(), PETSC_FALSE, 1, &basis, nullSpace_.out()));
   SLOSH6_PETSC(MatSetNullSpace(matrix_.get(), nullSpace_.get()));
+  SLOSH6_PETSC(MatDuplicate(matrix_.get(), MAT_DO_NOT_COPY_VALUES, smootherMatrix_.out()));
 
   SLOSH6_PETSC(KSPCreate(domain.comm(), ksp_.out()));
   SLOSH6_PETSC(KSPSetOptionsPrefix(ksp_.get(), "pressure_"));
@@ -93,12 +96,22 @@ PressureSolver::PressureSolver(const TankDomain& domain, const GhostedField& ope
   PC pc = nullptr;
   SLOSH6_PETSC(KSPGetPC(ksp_.get(), &pc));
   const int levels = multigridLevels(domain.grid().n);
-  if (levels >= 3) {
+  multigrid_ = levels >= 3;
+  if (multigrid_) {
     // Geometric multigrid on the DMDA hierarchy, coarse operators by Galerkin projection
     // (the coefficients jump 1000:1 at the interface): measured 2x faster than GAMG.
     SLOSH6_PETSC(PCSetType(pc, PCMG));
     SLOSH6_PETSC(PCMGSetLevels(pc, levels, nullptr));
     SLOSH6_PETSC(PCMGSetGalerkin(pc, PC_MG_GALERKIN_BOTH));
+    // The finest level's smoother gets a copy of the matrix without the null space: CG
+    // removes the constant once per iteration, from the preconditioned residual, and the
+    // coarsest level from its right side (coarseNullSpace_), so that the shifted LU there
+    // adds no large constant. With the null space on the smoother's matrix, each pre- and
+    // post-smoothing removed it again: five removals per iteration, 10 % of the solve at
+    // 64 x 32 x 64.
+    KSP fineSmoother = nullptr;
+    SLOSH6_PETSC(PCMGGetSmoother(pc, levels - 1, &fineSmoother));
+    SLOSH6_PETSC(KSPSetOperators(fineSmoother, smootherMatrix_.get(), smootherMatrix_.get()));
     // W-cycles with one Chebyshev-Jacobi sweep before and after on every level: with the
     // piecewise-constant transfers the V-cycle's coarse corrections fall short, and the
     // W-cycle's extra coarse visits cost little in 3D (measured, 20 steps of the capsule
@@ -158,41 +171,78 @@ double PressureSolver::smallestFluidDiagonal(const std::array<GhostedField, 3>& 
   return global;
 }
 
-void PressureSolver::assemble(const std::array<GhostedField, 3>& beta) {
-  Mat a = matrix_.get();
-  const double solidDiagonal = solidDiagonalFraction * smallestFluidDiagonal(beta);
+/// The matrix's entries, row by row over the owned cells: for a fluid cell one entry per
+/// open face (the neighbour across it), then the diagonal; for any other cell the diagonal
+/// alone. The pattern is the geometry's and fixed, so the values are set in one call in
+/// this order each step (MatSetValuesCOO) instead of row by row with index look-ups.
+template <class Visit>
+void PressureSolver::forEachEntry(Visit&& visit) const {
   const IndexBox& o = domain_.owned();
   for (int k = o.start[2]; k < o.start[2] + o.size[2]; ++k) {
     for (int j = o.start[1]; j < o.start[1] + o.size[1]; ++j) {
       for (int i = o.start[0]; i < o.start[0] + o.size[0]; ++i) {
-        MatStencil row{};
-        row.i = i;
-        row.j = j;
-        row.k = k;
-        std::array<MatStencil, 7> cols{};
-        std::array<PetscScalar, 7> values{};
-        PetscInt count = 0;
         const bool fluid = isFluid(i, j, k);
         for (int d = 0; fluid && d < 3; ++d) {
           for (int side : {0, 1}) {
-            const double b = beta[static_cast<std::size_t>(d)].view().shifted(i, j, k, d, side);
-            if (!(b > 0.0)) continue;
-            MatStencil nb = row;
-            (d == 0 ? nb.i : d == 1 ? nb.j : nb.k) += side == 0 ? -1 : 1;
-            cols[static_cast<std::size_t>(count)] = nb;
-            values[static_cast<std::size_t>(count++)] = -b;
+            const Array3<const double> a = apertures_[static_cast<std::size_t>(d)].view();
+            if (a.shifted(i, j, k, d, side) > 0.0) visit(i, j, k, d, side);
           }
         }
-        cols[static_cast<std::size_t>(count)] = row;
-        values[static_cast<std::size_t>(count++)] =
-            fluid ? fluidDiagonal(beta, i, j, k) : solidDiagonal;
-        SLOSH6_PETSC(
-            MatSetValuesStencil(a, 1, &row, count, cols.data(), values.data(), INSERT_VALUES));
+        visit(i, j, k, -1, 0);
       }
     }
   }
-  SLOSH6_PETSC(MatAssemblyBegin(a, MAT_FINAL_ASSEMBLY));
-  SLOSH6_PETSC(MatAssemblyEnd(a, MAT_FINAL_ASSEMBLY));
+}
+
+void PressureSolver::preallocate() {
+  PetscInt x = 0, y = 0, z = 0, m = 0, n = 0, q = 0;
+  SLOSH6_PETSC(DMDAGetGhostCorners(domain_.pressureDm(), &x, &y, &z, &m, &n, &q));
+  const auto local = [&](int i, int j, int k) { return ((k - z) * n + (j - y)) * m + (i - x); };
+  std::vector<PetscInt> rows, cols;
+  forEachEntry([&](int i, int j, int k, int d, int side) {
+    std::array<int, 3> nb{i, j, k};
+    if (d >= 0) nb[static_cast<std::size_t>(d)] += side == 0 ? -1 : 1;
+    rows.push_back(local(i, j, k));
+    cols.push_back(local(nb[0], nb[1], nb[2]));
+  });
+  values_.resize(rows.size());
+  SLOSH6_PETSC(MatSetPreallocationCOOLocal(matrix_.get(), static_cast<PetscCount>(rows.size()),
+                                           rows.data(), cols.data()));
+}
+
+void PressureSolver::assemble(const std::array<GhostedField, 3>& beta) {
+  const double solidDiagonal = solidDiagonalFraction * smallestFluidDiagonal(beta);
+  std::size_t at = 0;
+  forEachEntry([&](int i, int j, int k, int d, int side) {
+    if (d >= 0) {
+      values_[at++] = -beta[static_cast<std::size_t>(d)].view().shifted(i, j, k, d, side);
+    } else {
+      values_[at++] = isFluid(i, j, k) ? fluidDiagonal(beta, i, j, k) : solidDiagonal;
+    }
+  });
+  SLOSH6_PETSC(MatSetValuesCOO(matrix_.get(), values_.data(), INSERT_VALUES));
+  SLOSH6_PETSC(MatCopy(matrix_.get(), smootherMatrix_.get(), SAME_NONZERO_PATTERN));
+  SLOSH6_PETSC(MatAssemblyBegin(smootherMatrix_.get(), MAT_FINAL_ASSEMBLY));
+  SLOSH6_PETSC(MatAssemblyEnd(smootherMatrix_.get(), MAT_FINAL_ASSEMBLY));
+}
+
+void PressureSolver::attachCoarseNullSpace() {
+  // The coarsest Galerkin operator's near null space is the constant on its cells (exact
+  // but for the solid rows' tiny diagonals): removed from its right side before the LU.
+  if (!coarseNullSpace_) {
+    SLOSH6_PETSC(
+        MatNullSpaceCreate(domain_.comm(), PETSC_TRUE, 0, nullptr, coarseNullSpace_.out()));
+  }
+  PC pc = nullptr;
+  KSP coarse = nullptr;
+  Mat operatorMatrix = nullptr, preconditionerMatrix = nullptr;
+  SLOSH6_PETSC(KSPGetPC(ksp_.get(), &pc));
+  SLOSH6_PETSC(PCMGGetCoarseSolve(pc, &coarse));
+  SLOSH6_PETSC(KSPGetOperators(coarse, &operatorMatrix, &preconditionerMatrix));
+  for (Mat m : {operatorMatrix, preconditionerMatrix}) {
+    SLOSH6_PETSC(MatSetNullSpace(m, coarseNullSpace_.get()));
+    SLOSH6_PETSC(MatSetTransposeNullSpace(m, coarseNullSpace_.get()));
+  }
 }
 
 bool PressureSolver::nearRoundOff(double residual) const {
@@ -222,6 +272,10 @@ PressureSolveStats PressureSolver::solve(const std::array<GhostedField, 3>& beta
   } else {
     SLOSH6_PETSC(VecCopy(solution_.get(), previous_.get()));
     havePrevious_ = true;
+  }
+  if (stats.preconditionerRebuilt && multigrid_) {
+    SLOSH6_PETSC(KSPSetUp(ksp_.get()));
+    attachCoarseNullSpace();
   }
   SLOSH6_PETSC(KSPSolve(ksp_.get(), rhs_.get(), solution_.get()));
   // The decoupled non-fluid rows keep what the coarse corrections put there: p = 0 there.

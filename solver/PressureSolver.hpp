@@ -6,7 +6,10 @@
  * i.e. -h div(A/rho grad p) = b, on the fluid cells of one tank (cells with open volume
  * and at least one open face; other rows are decoupled, with b = 0 and p = 0). The operator is
  * symmetric positive semi-definite with the constant on the fluid cells as its null
- * space (closed tank: pure Neumann), which is attached to the matrix and removed from b.
+ * space (closed tank: pure Neumann), which is attached to the matrix and removed from b
+ * (and, in the multigrid, from the coarsest level's right side; the smoothers work on a
+ * copy of the matrix without it). The nonzero pattern is the geometry's and fixed: it is
+ * set once (MatSetPreallocationCOOLocal) and the values are written in one call per step.
  *
  * Solved with PETSc KSP on the tank's DMDA: CG preconditioned by geometric multigrid on
  * the DMDA hierarchy (PCMG, piecewise-constant transfer, Galerkin coarse operators, W-cycles
@@ -23,6 +26,7 @@
  * The history is dropped when the flow is restored to a saved state.
  */
 #include <array>
+#include <vector>
 
 #include "TankDomain.hpp"
 
@@ -55,7 +59,13 @@ class PressureSolver {
   [[nodiscard]] bool isFluid(int i, int j, int k) const;
 
  private:
+  /// visit(i, j, k, d, side) for each entry of the owned rows: d the axis and side the
+  /// face (0 low, 1 high) of an off-diagonal entry, d = -1 for the diagonal.
+  template <class Visit>
+  void forEachEntry(Visit&& visit) const;
+  void preallocate();
   void assemble(const std::array<GhostedField, 3>& beta);
+  void attachCoarseNullSpace();
   [[nodiscard]] double smallestFluidDiagonal(const std::array<GhostedField, 3>& beta) const;
   [[nodiscard]] bool nearRoundOff(double residual) const;
 
@@ -64,10 +74,14 @@ class PressureSolver {
   const std::array<GhostedField, 3>& apertures_;
   double rebuildFactor_;
   MatHandle matrix_;
+  std::vector<PetscScalar> values_;  ///< the matrix's entries in the order of forEachEntry
+  MatHandle smootherMatrix_;         ///< matrix_'s values without its null space (finest smoother)
   KspHandle ksp_;
   VecHandle rhs_, solution_, nullVector_, previous_, fluidMask_;  ///< mask: 1 on fluid cells
   bool havePrevious_ = false;  ///< previous_ holds the solution before the last one
   NullSpaceHandle nullSpace_;
+  NullSpaceHandle coarseNullSpace_;  ///< the constant on the coarsest multigrid level
+  bool multigrid_ = false;
   int baselineIterations_ = -1;
   bool rebuildNext_ = true;
 };

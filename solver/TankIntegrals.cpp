@@ -15,7 +15,7 @@ struct Sums {
   std::array<double, 36> v{};
   // layout
   static constexpr std::size_t force = 0, moment = 3, vforce = 6, vmoment = 9, mass = 12,
-                               first = 13, inertia = 16, momentum = 25, angular = 28, kinetic = 31,
+                               first = 13, second = 16, momentum = 25, angular = 28, kinetic = 31,
                                liquidVolume = 32, liquidFirst = 33;
   void add(std::size_t at, const Vec3& x) {
     for (std::size_t i = 0; i < 3; ++i) v[at + i] += x[static_cast<Eigen::Index>(i)];
@@ -76,10 +76,10 @@ TankIntegrals integrateTank(const FlowFields& f, const UniformGrid& grid, const 
     }
     s.v[Sums::mass] += m;
     s.add(Sums::first, m * x);
-    const Mat3 inertia = parallelAxis(m, x) + m * h * h / 6.0 * Mat3::Identity();
+    // Second moments sum m x_r x_q (upper triangle); the inertia is formed from them once.
     for (int r = 0; r < 3; ++r) {
-      for (int q = 0; q < 3; ++q)
-        s.v[Sums::inertia + static_cast<std::size_t>(3 * r + q)] += inertia(r, q);
+      for (int q = r; q < 3; ++q)
+        s.v[Sums::second + static_cast<std::size_t>(3 * r + q)] += m * x[r] * x[q];
     }
     s.add(Sums::momentum, m * u);
     s.add(Sums::angular, x.cross(m * u));
@@ -98,10 +98,14 @@ TankIntegrals integrateTank(const FlowFields& f, const UniformGrid& grid, const 
   LiquidState& q = out.contents;
   q.mass = total.v[Sums::mass];
   q.com = q.mass > 0.0 ? Vec3(total.vec(Sums::first) / q.mass) : Vec3::Zero();
+  // I = sum m (|x|^2 1 - x x^T) + (h^2 / 6) m 1: point masses plus each cell's own inertia.
+  Mat3 second;
   for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c)
-      q.inertiaAboutOrigin(r, c) = total.v[Sums::inertia + static_cast<std::size_t>(3 * r + c)];
+    for (int c = r; c < 3; ++c) {
+      second(r, c) = second(c, r) = total.v[Sums::second + static_cast<std::size_t>(3 * r + c)];
+    }
   }
+  q.inertiaAboutOrigin = (second.trace() + q.mass * h * h / 6.0) * Mat3::Identity() - second;
   q.relativeMomentum = total.vec(Sums::momentum);
   q.relativeAngularMomentum = total.vec(Sums::angular);
   q.relativeKineticEnergy = total.v[Sums::kinetic];
