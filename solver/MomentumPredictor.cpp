@@ -80,14 +80,13 @@ struct Transport {
 /// index n of their cell on the ghosted box that every flow field shares.
 class FaceStencil {
  public:
-  /// rhoBefore: the cell densities at the start of the step (the control volumes' mass).
-  FaceStencil(const FlowFields& f, const GhostedField& rhoBefore, const EdgeViscosities& edges,
-              int d)
+  /// rhoBefore: the face densities at the start of the step (the control volumes' mass).
+  FaceStencil(const FlowFields& f, const FaceFields& rhoBefore, const EdgeViscosities& edges, int d)
       : box_(f.rho.field().box()),
         step_{box_.stride(0), box_.stride(1), box_.stride(2)},
         u_{data(f.u[0]), data(f.u[1]), data(f.u[2])},
         mu_(data(f.mu)),
-        rho0_(data(rhoBefore)),
+        rho0_(data(rhoBefore[static_cast<std::size_t>(d)])),
         edges_(edges),
         d_(d) {}
 
@@ -187,9 +186,7 @@ class FaceStencil {
     return step_[static_cast<std::size_t>(axis)];
   }
   /// Density of the control volume of face n at the start of the step.
-  [[nodiscard]] double rhoBefore(std::ptrdiff_t n) const {
-    return 0.5 * (rho0_[n] + rho0_[n - step(d_)]);
-  }
+  [[nodiscard]] double rhoBefore(std::ptrdiff_t n) const { return rho0_[n]; }
 
   IndexBox box_;  ///< of every flow field (the domain's ghosted box)
   std::array<std::ptrdiff_t, 3> step_;
@@ -211,8 +208,8 @@ void predictMomentum(const FlowFields& fields, const UniformGrid& grid, const In
   const EdgeViscosities edges(fields, owned);
   for (int d = 0; d < 3; ++d) {
     const auto ud = static_cast<std::size_t>(d);
-    const FaceStencil s(fields, in.densityBefore != nullptr ? *in.densityBefore : fields.rho, edges,
-                        d);
+    const FaceStencil s(fields, in.densityBefore != nullptr ? *in.densityBefore : fields.rhoFace,
+                        edges, d);
     const Array3<const double> aperture = fields.aperture[ud].view();
     Array3<double> out = uStar[ud].view();
     forEachCell(owned, [&](int i, int j, int k) {
@@ -221,7 +218,7 @@ void predictMomentum(const FlowFields& fields, const UniformGrid& grid, const In
         return;
       }
       const std::ptrdiff_t F = s.box().linearIndex(i, j, k);
-      const double rhoF = faceDensity(fields.rho, d, i, j, k);
+      const double rhoF = fields.rhoFace[ud](i, j, k);
       const Vec3 x = grid.faceCentre(d, i, j, k);
       const Vec3 body = -f - wdot.cross(x) - w.cross(w.cross(x)) - 2.0 * w.cross(s.velocity(F));
       const double cL = fields.c.view().shifted(i, j, k, d, -1), cR = fields.c(i, j, k);

@@ -29,8 +29,8 @@
  * at the face centre x_f, the Coriolis term with the other velocity components averaged from the
  * four surrounding faces. Surface tension: balanced-force CSF (Francois et al., JCP 213, 2006;
  * Popinet 2009): the same face difference grad_f c = (c_R - c_L)/h as the pressure gradient,
- * kappa_f the mean of the curvatures of the two cells (or the one defined). Face density rho_f =
- * (rho_L + rho_R)/2.
+ * kappa_f the mean of the curvatures of the two cells (or the one defined). Face density rho_f:
+ * FaceDensity.hpp (fields.rhoFace; the control volumes' rho^n likewise, from c^n).
  */
 #include "FlowFields.hpp"
 #include "FluidModel.hpp"
@@ -42,17 +42,12 @@ struct PredictorInputs {
   TankKinematics kinematics;  ///< at the middle of the step
   double dt = 0.0;
   double surfaceTension = 0.0;
-  /// Cell densities at the start of the step (from c^n); null: unchanged over the step.
-  const GhostedField* densityBefore = nullptr;
+  /// Face densities at the start of the step (from c^n); null: unchanged over the step.
+  const FaceFields* densityBefore = nullptr;
 };
 
 /// Write u*[d] on the owned faces (ghosts not updated). fields.u holds u^n with ghosts.
 void predictMomentum(const FlowFields& fields, const UniformGrid& grid, const IndexBox& owned,
                      const PredictorInputs& in, FaceFields& uStar);
-
-/// Face density (rho_L + rho_R) / 2 on the low face of cell (i, j, k) along d.
-[[nodiscard]] inline double faceDensity(const GhostedField& rho, int d, int i, int j, int k) {
-  return 0.5 * (rho(i, j, k) + rho.view().shifted(i, j, k, d, -1));
-}
 
 }  // namespace slosh6

@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "MomentumPredictor.hpp"
-
 namespace slosh6 {
 
 double netOutflow(const FaceFields& u, const FaceFields& aperture, int i, int j, int k) {
@@ -29,15 +27,16 @@ ProjectionResult Projection::project(FlowFields& fields, FaceFields& uStar, doub
   const double h = domain_.grid().h;
   const IndexBox& owned = domain_.owned();
   for (GhostedField& f : uStar) f.updateGhosts();
-  // beta = A/rho_f everywhere on the ghosted box (rho's ghosts are current), so that the
-  // operator's off-rank coefficients need no exchange.
-  const IndexBox inner = domain_.ghosted().grown(-1);
+  // beta = A/rho_f on the ghosted box as far as the face densities are computed (to two
+  // cells from its edge), so that the operator's off-rank coefficients need no exchange.
+  const IndexBox inner = domain_.ghosted().grown(-2);
   for (int d = 0; d < 3; ++d) {
     const auto ud = static_cast<std::size_t>(d);
     const Array3<const double> a = fields.aperture[ud].view();
+    const Array3<const double> rhoFace = fields.rhoFace[ud].view();
     Array3<double> b = beta_[ud].view();
     forEachCell(inner, [&](int i, int j, int k) {
-      b(i, j, k) = a(i, j, k) > 0.0 ? a(i, j, k) / faceDensity(fields.rho, d, i, j, k) : 0.0;
+      b(i, j, k) = a(i, j, k) > 0.0 ? a(i, j, k) / rhoFace(i, j, k) : 0.0;
     });
   }
   forEachCell(owned, [&](int i, int j, int k) {
@@ -49,6 +48,7 @@ ProjectionResult Projection::project(FlowFields& fields, FaceFields& uStar, doub
   for (int d = 0; d < 3; ++d) {
     const auto ud = static_cast<std::size_t>(d);
     const Array3<const double> a = fields.aperture[ud].view();
+    const Array3<const double> rhoFace = fields.rhoFace[ud].view();
     const Array3<const double> star = uStar[ud].view();
     const Array3<const double> p = fields.p.view();
     Array3<double> u = fields.u[ud].view();
@@ -58,7 +58,7 @@ ProjectionResult Projection::project(FlowFields& fields, FaceFields& uStar, doub
         return;
       }
       const double gradient = (p(i, j, k) - p.shifted(i, j, k, d, -1)) / h;
-      u(i, j, k) = star(i, j, k) - dt * gradient / faceDensity(fields.rho, d, i, j, k);
+      u(i, j, k) = star(i, j, k) - dt * gradient / rhoFace(i, j, k);
     });
   }
   for (GhostedField& f : fields.u) f.updateGhosts();

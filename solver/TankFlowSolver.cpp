@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "EmbeddedGeometry.hpp"
+#include "FaceDensity.hpp"
 #include "FieldOutput.hpp"
 #include "HeightFunctions.hpp"
 #include "MomentumPredictor.hpp"
@@ -187,7 +188,7 @@ TankFlowSolver::TankFlowSolver(MPI_Comm comm, const TankShape& shape, const Flui
   projection_ =
       std::make_unique<Projection>(*domain_, f, settings.pressureTolerance, settings.rebuildFactor);
   uStar_ = std::make_unique<FaceFields>(makeFaceFields(*domain_));
-  densityBefore_ = std::make_unique<GhostedField>(*domain_);
+  densityBefore_ = std::make_unique<FaceFields>(makeFaceFields(*domain_));
   integrate();
 }
 
@@ -200,6 +201,7 @@ void TankFlowSolver::updateProperties() {
     f.rho(i, j, k) = fluids_.density(c);
     f.mu(i, j, k) = fluids_.viscosity(c);
   });
+  computeFaceDensities(f.c, fluids_, domain_->ghosted().grown(-2), f.rhoFace);
 }
 
 double TankFlowSolver::stableTimeStep() const {
@@ -213,7 +215,7 @@ void TankFlowSolver::step(const TankKinematics& middle, double dt) {
   const IndexBox& owned = domain_->owned();
   double t0 = MPI_Wtime();
   // rho^n for the momentum transport; f.rho is rewritten from c^{n+1} below.
-  std::swap(f.rho, *densityBefore_);
+  std::swap(f.rhoFace, *densityBefore_);
   vof_->advance(f, dt, stats_.steps);
   wetting_->fill(f.c);
   updateProperties();

@@ -6,7 +6,8 @@
  * One step from t to t + dt, kinematics interpolated linearly to t + dt/2:
  *   1. VOF: c^n -> c^{n+1} with the face velocities u^n (VofAdvection);
  *   2. c in the solid cells next to the walls (WallWetting: neutral wetting), properties
- *      rho, mu from c^{n+1}; curvature kappa by height functions;
+ *      rho, mu and the face densities (FaceDensity) from c^{n+1}; curvature kappa by
+ *      height functions;
  *   3. momentum predictor u* (MomentumPredictor: advection, viscous stress, non-inertial
  *      body force, balanced-force surface tension), all with c^{n+1};
  *   4. projection to u^{n+1} and p^{n+1} (Projection, PressureSolver).
@@ -108,7 +109,7 @@ class TankFlowSolver {
   std::unique_ptr<VofAdvection> vof_;
   std::unique_ptr<Projection> projection_;
   std::unique_ptr<FaceFields> uStar_;
-  std::unique_ptr<GhostedField> densityBefore_;
+  std::unique_ptr<FaceFields> densityBefore_;  ///< face densities at the start of the step
   std::unique_ptr<WallWetting> wetting_;
   double time_ = 0.0;
   double discreteVolume_ = 0.0;

@@ -30,19 +30,18 @@ TimeStepLimits stableTimeStep(const FlowFields& fields, const UniformGrid& grid,
                     ? std::sqrt(meanDensity * h * h * h / (constants::pi * fluids.surfaceTension))
                     : unlimited;
   // The face terms divide a cell's mu (normal stress) or an edge's harmonic mean (shear)
-  // by the face density: at most the larger of the two cells' mu over the mean of their
-  // densities, found by scanning the open faces.
+  // by the face density (FaceDensity.hpp): at most the larger of the two cells' mu over
+  // it, found by scanning the open faces.
   double localNu = std::max(fluids.liquidViscosity / fluids.liquidDensity,
                             fluids.gasViscosity / fluids.gasDensity);
   for (int d = 0; d < 3; ++d) {
     const Array3<const double> a = fields.aperture[static_cast<std::size_t>(d)].view();
     const Array3<const double> mu = fields.mu.view();
-    const Array3<const double> rho = fields.rho.view();
+    const Array3<const double> rhoFace = fields.rhoFace[static_cast<std::size_t>(d)].view();
     forEachCell(owned, [&](int i, int j, int k) {
       if (!(a(i, j, k) > 0.0)) return;
       const double muFace = std::max(mu(i, j, k), mu.shifted(i, j, k, d, -1));
-      const double rhoFace = 0.5 * (rho(i, j, k) + rho.shifted(i, j, k, d, -1));
-      localNu = std::max(localNu, muFace / rhoFace);
+      localNu = std::max(localNu, muFace / rhoFace(i, j, k));
     });
   }
   double nuMax = 0.0;

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 
+#include "FaceDensity.hpp"
 #include "MomentumPredictor.hpp"
 
 namespace slosh6 {
@@ -45,7 +46,8 @@ TEST(MomentumTransport, UniformVelocityStaysUniformAcrossDensityJumps) {
   FaceFields uStar = makeFaceFields(domain);
   PredictorInputs in;
   in.dt = 0.2 * grid.h / speed;  // Courant number 0.2
-  in.densityBefore = &f.rho;
+  computeFaceDensities(f.c, fluids, domain.ghosted().grown(-2), f.rhoFace);
+  in.densityBefore = &f.rhoFace;
   predictMomentum(f, grid, domain.owned(), in, uStar);
   // Faces three cells or more from the x walls see only the uniform stream (the MUSCL
   // reconstruction reads two faces upstream): u* = U but for rounding, a few ulps of U.
