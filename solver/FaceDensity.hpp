@@ -47,8 +47,13 @@ namespace slosh6 {
 }
 
 /// rhoFace[d](i, j, k) on the low faces along d of the cells of `box`; c (clamped to
-/// [0, 1]) read on box and its low neighbours.
+/// [0, 1]) read on box and its low neighbours (box within c's block grown by -1).
 void computeFaceDensities(const GhostedField& c, const FluidPair& fluids, const IndexBox& box,
                           FaceFields& rhoFace);
+
+/// The cells whose low-face densities the flow solver reads: the owned cells and two
+/// layers of ghosts (the pressure operator's off-rank faces, the momentum transport's
+/// donor control volumes). Needs a ghost width of 3 or more.
+[[nodiscard]] IndexBox faceDensityRegion(const TankDomain& domain);
 
 }  // namespace slosh6

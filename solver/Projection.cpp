@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "FaceDensity.hpp"
+
 namespace slosh6 {
 
 double netOutflow(const FaceFields& u, const FaceFields& aperture, int i, int j, int k) {
@@ -27,9 +29,9 @@ ProjectionResult Projection::project(FlowFields& fields, FaceFields& uStar, doub
   const double h = domain_.grid().h;
   const IndexBox& owned = domain_.owned();
   for (GhostedField& f : uStar) f.updateGhosts();
-  // beta = A/rho_f on the ghosted box as far as the face densities are computed (to two
-  // cells from its edge), so that the operator's off-rank coefficients need no exchange.
-  const IndexBox inner = domain_.ghosted().grown(-2);
+  // beta = A/rho_f wherever the face densities are known (two layers of ghosts), so that
+  // the operator's off-rank coefficients need no exchange.
+  const IndexBox inner = faceDensityRegion(domain_);
   for (int d = 0; d < 3; ++d) {
     const auto ud = static_cast<std::size_t>(d);
     const Array3<const double> a = fields.aperture[ud].view();

@@ -201,7 +201,7 @@ void TankFlowSolver::updateProperties() {
     f.rho(i, j, k) = fluids_.density(c);
     f.mu(i, j, k) = fluids_.viscosity(c);
   });
-  computeFaceDensities(f.c, fluids_, domain_->ghosted().grown(-2), f.rhoFace);
+  computeFaceDensities(f.c, fluids_, faceDensityRegion(*domain_), f.rhoFace);
 }
 
 double TankFlowSolver::stableTimeStep() const {
