@@ -8,7 +8,8 @@
  *   p        pressure (cell centres), Pa
  *   kappa    interface curvature (cell centres), 1/m
  *   rho, mu  one-fluid density and viscosity (cell centres): rho = c rho_l + (1-c) rho_g
- *   rhoFace[d] density of the control volume of each low face along d (FaceDensity.hpp)
+ *   rhoFace[d], weightFace[d]  inertia and weight densities of the control volume of each
+ *            low face along d (FaceDensity.hpp)
  * and the embedded tank walls (FAVOR, computed once):
  *   volume   open volume fraction of each cell, aperture[d] open area fraction of each
  *   low face, wall[d] the wall area vector in each cell (m^2).
@@ -37,6 +38,7 @@ struct FlowFields {
         kappa(d),
         rho(d),
         rhoFace(makeFaceFields(d)),
+        weightFace(makeFaceFields(d)),
         mu(d),
         volume(d, 0.0, OuterFill::Zero),
         aperture(makeFaceFields(d)),
@@ -48,6 +50,7 @@ struct FlowFields {
   GhostedField kappa;
   GhostedField rho;
   FaceFields rhoFace;
+  FaceFields weightFace;
   GhostedField mu;
   GhostedField volume;
   FaceFields aperture;

@@ -220,7 +220,11 @@ void predictMomentum(const FlowFields& fields, const UniformGrid& grid, const In
       const std::ptrdiff_t F = s.box().linearIndex(i, j, k);
       const double rhoF = fields.rhoFace[ud](i, j, k);
       const Vec3 x = grid.faceCentre(d, i, j, k);
-      const Vec3 body = -f - wdot.cross(x) - w.cross(w.cross(x)) - 2.0 * w.cross(s.velocity(F));
+      // The potential part (-f - omega x (omega x x)) acts on the face's weight density,
+      // the Euler and Coriolis terms on its inertia (FaceDensity.hpp).
+      const double weight = fields.weightFace[ud](i, j, k) / rhoF;
+      const Vec3 body =
+          weight * (-f - w.cross(w.cross(x))) - wdot.cross(x) - 2.0 * w.cross(s.velocity(F));
       const double cL = fields.c.view().shifted(i, j, k, d, -1), cR = fields.c(i, j, k);
       double tension = 0.0;
       if (cR != cL) {

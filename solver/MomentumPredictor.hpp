@@ -29,8 +29,10 @@
  * at the face centre x_f, the Coriolis term with the other velocity components averaged from the
  * four surrounding faces. Surface tension: balanced-force CSF (Francois et al., JCP 213, 2006;
  * Popinet 2009): the same face difference grad_f c = (c_R - c_L)/h as the pressure gradient,
- * kappa_f the mean of the curvatures of the two cells (or the one defined). Face density rho_f:
- * FaceDensity.hpp (fields.rhoFace; the control volumes' rho^n likewise, from c^n).
+ * kappa_f the mean of the curvatures of the two cells (or the one defined). Face density rho_f =
+ * (rho_L + rho_R)/2 (fields.rhoFace); the specific force and the centrifugal term act on the
+ * face's weight density instead (fields.weightFace, FaceDensity.hpp), the pressure of the
+ * free surface's cells then being the cell average of the hydrostatic one.
  */
 #include "FlowFields.hpp"
 #include "FluidModel.hpp"

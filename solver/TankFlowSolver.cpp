@@ -201,7 +201,7 @@ void TankFlowSolver::updateProperties() {
     f.rho(i, j, k) = fluids_.density(c);
     f.mu(i, j, k) = fluids_.viscosity(c);
   });
-  computeFaceDensities(f.c, fluids_, faceDensityRegion(*domain_), f.rhoFace);
+  computeFaceDensities(f.c, fluids_, faceDensityRegion(*domain_), f.rhoFace, f.weightFace);
 }
 
 double TankFlowSolver::stableTimeStep() const {

@@ -46,7 +46,7 @@ TEST(MomentumTransport, UniformVelocityStaysUniformAcrossDensityJumps) {
   FaceFields uStar = makeFaceFields(domain);
   PredictorInputs in;
   in.dt = 0.2 * grid.h / speed;  // Courant number 0.2
-  computeFaceDensities(f.c, fluids, faceDensityRegion(domain), f.rhoFace);
+  computeFaceDensities(f.c, fluids, faceDensityRegion(domain), f.rhoFace, f.weightFace);
   in.densityBefore = &f.rhoFace;
   predictMomentum(f, grid, domain.owned(), in, uStar);
   // Faces three cells or more from the x walls see only the uniform stream (the MUSCL

@@ -99,15 +99,14 @@ InitialSurface firstMode(double amplitude, double halfLength) {
 }
 
 // Rectangular tank L = 1 m, h = 0.5 m: omega^2 = (pi g/L) tanh(pi h/L), T = 1.1818 s.
-// Released from the first mode at 32 x 16 x 32 cells the frequency is measured 0.22 % low
-// over these two periods (the benchmark's fits over 3 s: period +0.62, +0.07, +0.02 % at
-// 16, 32, 64 cells, FaceDensity.hpp); the 2 % bound leaves room for the ullage air (a
-// 0.1 % shift) and the fit over two periods.
-// In the same run the wall force must balance the liquid's momentum: with the tank at
-// rest in x (f_x = 0), F_x = -dP_x/dt. Discretely the two differ by the consistency of the
-// cell-centred momentum with the face-based dynamics (O(h) near the walls and the
-// interface); measured 1.7 % of the force amplitude (4.7 % with the mean of the cell
-// densities on the faces), bounded here at 3 %.
+// Released from the first mode at 32 x 16 x 32 cells the frequency is measured 0.28 % low
+// over these two periods (the benchmark's fits over 3 s: period +0.76, +0.14, +0.04 % at
+// 16, 32, 64 cells, with the weight densities of FaceDensity.hpp); the 2 % bound leaves room for
+// the ullage air (a 0.1 % shift) and the fit over two periods. In the same run the wall force must
+// balance the liquid's momentum: with the tank at rest in x (f_x = 0), F_x = -dP_x/dt. Discretely
+// the two differ by the consistency of the cell-centred momentum with the face-based dynamics (O(h)
+// near the walls and the interface); measured 1.5 % of the force amplitude (4.7 % with the body
+// force on the faces' mean density instead of their weight density), bounded here at 3 %.
 TEST(Validation, RectangularTankSloshFrequencyAndMomentumBalance) {
   CfdSettings cfg;
   cfg.cellSize = 1.0 / 32.0;
@@ -136,8 +135,8 @@ TEST(Validation, RectangularTankSloshFrequencyAndMomentumBalance) {
 
 // Upright cylinder R = 0.3 m, h = 0.3 m: SP-106 omega^2 = (g xi/R) tanh(xi h/R). The
 // cosine release is not the Bessel mode shape but projects mostly (~90 %) on the first
-// mode. Measured -0.36 % at 24 cells across the diameter (before the face densities of
-// FaceDensity.hpp the validation job gave -2.7, -2.0, -1.6 % at 16, 20, 24 cells: first
+// mode. Measured -0.46 % at 24 cells across the diameter (before the weight densities
+// of FaceDensity.hpp the validation job gave -2.7, -2.0, -1.6 % at 16, 20, 24 cells: first
 // order, from the staircase of closed faces at the curved wall and the interface); the
 // bound is the 2 % criterion of the rectangular tank.
 TEST(Validation, CylinderSloshFrequencyMatchesSp106) {

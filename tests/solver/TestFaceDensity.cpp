@@ -1,4 +1,4 @@
-// FaceDensity's control-volume liquid fraction: the pressures it gives a column of liquid
+// FaceDensity's weight fraction: the pressures it gives a column of liquid
 // under a free surface are the cell averages of the exact hydrostatic pressure, wherever the
 // surface lies in its cell; and its limits and bounds.
 #include <gtest/gtest.h>
@@ -30,7 +30,7 @@ TEST(FaceDensity, ColumnPressuresAreCellAveragesOfTheHydrostaticPressure) {
     for (int k = 0; k < cells; ++k) c[k] = std::clamp(surface / h - k, 0.0, 1.0);
     std::vector<double> p(cells, 0.0);  // top cell: gas at p = 0
     for (int k = cells - 2; k >= 0; --k) {
-      p[k] = p[k + 1] + rhoL * g * h * faceLiquidFraction(c[k], c[k + 1]);
+      p[k] = p[k + 1] + rhoL * g * h * faceWeightFraction(c[k], c[k + 1]);
     }
     for (int k = 0; k < cells; ++k) {
       // Round-off of a sum of at most eight terms of the size of rho g h.
@@ -41,14 +41,14 @@ TEST(FaceDensity, ColumnPressuresAreCellAveragesOfTheHydrostaticPressure) {
 }
 
 TEST(FaceDensity, LimitsSymmetryAndBounds) {
-  EXPECT_EQ(faceLiquidFraction(0.0, 0.0), 0.0);
-  EXPECT_EQ(faceLiquidFraction(1.0, 1.0), 1.0);
-  EXPECT_EQ(faceLiquidFraction(0.3, 0.3), 0.3);  // along a layer: the layer's fraction
-  EXPECT_EQ(faceLiquidFraction(1.0, 0.0), 0.5);  // surface on the face
+  EXPECT_EQ(faceWeightFraction(0.0, 0.0), 0.0);
+  EXPECT_EQ(faceWeightFraction(1.0, 1.0), 1.0);
+  EXPECT_EQ(faceWeightFraction(0.3, 0.3), 0.3);  // along a layer: the layer's fraction
+  EXPECT_EQ(faceWeightFraction(1.0, 0.0), 0.5);  // surface on the face
   for (double a = 0.0; a <= 1.0; a += 0.125) {
     for (double b = 0.0; b <= 1.0; b += 0.125) {
-      const double cf = faceLiquidFraction(a, b);
-      EXPECT_EQ(cf, faceLiquidFraction(b, a));
+      const double cf = faceWeightFraction(a, b);
+      EXPECT_EQ(cf, faceWeightFraction(b, a));
       // Within (max - min)/2 of the mean of the two: c_f - mean = (a - b)(a + b - 1)/2.
       EXPECT_LE(std::abs(cf - 0.5 * (a + b)), 0.5 * std::abs(a - b) + 1e-15);
       EXPECT_GE(cf, 0.0);
