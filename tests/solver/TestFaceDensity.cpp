@@ -45,8 +45,11 @@ TEST(FaceDensity, LimitsSymmetryAndBounds) {
   EXPECT_EQ(faceWeightFraction(1.0, 1.0), 1.0);
   EXPECT_EQ(faceWeightFraction(0.3, 0.3), 0.3);  // along a layer: the layer's fraction
   EXPECT_EQ(faceWeightFraction(1.0, 0.0), 0.5);  // surface on the face
-  for (double a = 0.0; a <= 1.0; a += 0.125) {
-    for (double b = 0.0; b <= 1.0; b += 0.125) {
+  constexpr int steps = 8;
+  for (int ia = 0; ia <= steps; ++ia) {
+    const double a = static_cast<double>(ia) / steps;
+    for (int ib = 0; ib <= steps; ++ib) {
+      const double b = static_cast<double>(ib) / steps;
       const double cf = faceWeightFraction(a, b);
       EXPECT_EQ(cf, faceWeightFraction(b, a));
       // Within (max - min)/2 of the mean of the two: c_f - mean = (a - b)(a + b - 1)/2.
