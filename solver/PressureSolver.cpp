@@ -21,6 +21,8 @@ constexpr int maxLevels = 6;
 /// 1 against 1/rho_liquid) acts as a Dirichlet condition and spoils the coarse correction.
 /// At this fraction it adds at most 8e-6 of a coarse diagonal per level.
 constexpr double solidDiagonalFraction = 1e-6;
+/// The `d` that PressureSolver::forEachEntry passes for a row's diagonal entry.
+constexpr int fluidDiagonalEntry = -1, solidDiagonalEntry = -2;
 
 /// Levels of geometric multigrid the grid allows: each coarsening halves every axis.
 int multigridLevels(const std::array<int, 3>& n) {
@@ -88,7 +90,6 @@ PressureSolver::PressureSolver(const TankDomain& domain, const GhostedField& ope
   Vec basis = nullVector_.get();
   SLOSH6_PETSC(MatNullSpaceCreate(domain.comm(), PETSC_FALSE, 1, &basis, nullSpace_.out()));
   SLOSH6_PETSC(MatSetNullSpace(matrix_.get(), nullSpace_.get()));
-  SLOSH6_PETSC(MatDuplicate(matrix_.get(), MAT_DO_NOT_COPY_VALUES, smootherMatrix_.out()));
 
   SLOSH6_PETSC(KSPCreate(domain.comm(), ksp_.out()));
   SLOSH6_PETSC(KSPSetOptionsPrefix(ksp_.get(), "pressure_"));
@@ -103,6 +104,7 @@ PressureSolver::PressureSolver(const TankDomain& domain, const GhostedField& ope
     SLOSH6_PETSC(PCSetType(pc, PCMG));
     SLOSH6_PETSC(PCMGSetLevels(pc, levels, nullptr));
     SLOSH6_PETSC(PCMGSetGalerkin(pc, PC_MG_GALERKIN_BOTH));
+    SLOSH6_PETSC(MatDuplicate(matrix_.get(), MAT_DO_NOT_COPY_VALUES, smootherMatrix_.out()));
     // The finest level's smoother gets a copy of the matrix without the null space: CG
     // removes the constant once per iteration, from the preconditioned residual, and the
     // coarsest level from its right side (coarseNullSpace_), so that the shifted LU there
@@ -156,21 +158,6 @@ bool PressureSolver::isFluid(int i, int j, int k) const {
   return false;
 }
 
-double PressureSolver::smallestFluidDiagonal(const std::array<GhostedField, 3>& beta) const {
-  double local = std::numeric_limits<double>::infinity();
-  const IndexBox& o = domain_.owned();
-  for (int k = o.start[2]; k < o.start[2] + o.size[2]; ++k) {
-    for (int j = o.start[1]; j < o.start[1] + o.size[1]; ++j) {
-      for (int i = o.start[0]; i < o.start[0] + o.size[0]; ++i) {
-        if (isFluid(i, j, k)) local = std::min(local, fluidDiagonal(beta, i, j, k));
-      }
-    }
-  }
-  double global = local;
-  MPI_Allreduce(&local, &global, 1, MPI_DOUBLE, MPI_MIN, domain_.comm());
-  return global;
-}
-
 /// The matrix's entries, row by row over the owned cells: for a fluid cell one entry per
 /// open face (the neighbour across it), then the diagonal; for any other cell the diagonal
 /// alone. The pattern is the geometry's and fixed, so the values are set in one call in
@@ -188,22 +175,25 @@ void PressureSolver::forEachEntry(Visit&& visit) const {
             if (a.shifted(i, j, k, d, side) > 0.0) visit(i, j, k, d, side);
           }
         }
-        visit(i, j, k, -1, 0);
+        visit(i, j, k, fluid ? fluidDiagonalEntry : solidDiagonalEntry, 0);
       }
     }
   }
 }
 
 void PressureSolver::preallocate() {
+  // Local indices: positions on the pressure DMDA's ghosted box.
   PetscInt x = 0, y = 0, z = 0, m = 0, n = 0, q = 0;
   SLOSH6_PETSC(DMDAGetGhostCorners(domain_.pressureDm(), &x, &y, &z, &m, &n, &q));
-  const auto local = [&](int i, int j, int k) { return ((k - z) * n + (j - y)) * m + (i - x); };
+  const IndexBox ghosted{{static_cast<int>(x), static_cast<int>(y), static_cast<int>(z)},
+                         {static_cast<int>(m), static_cast<int>(n), static_cast<int>(q)}};
   std::vector<PetscInt> rows, cols;
   forEachEntry([&](int i, int j, int k, int d, int side) {
     std::array<int, 3> nb{i, j, k};
     if (d >= 0) nb[static_cast<std::size_t>(d)] += side == 0 ? -1 : 1;
-    rows.push_back(local(i, j, k));
-    cols.push_back(local(nb[0], nb[1], nb[2]));
+    if (d == solidDiagonalEntry) solidDiagonals_.push_back(rows.size());
+    rows.push_back(static_cast<PetscInt>(ghosted.linearIndex(i, j, k)));
+    cols.push_back(static_cast<PetscInt>(ghosted.linearIndex(nb[0], nb[1], nb[2])));
   });
   values_.resize(rows.size());
   SLOSH6_PETSC(MatSetPreallocationCOOLocal(matrix_.get(), static_cast<PetscCount>(rows.size()),
@@ -211,19 +201,29 @@ void PressureSolver::preallocate() {
 }
 
 void PressureSolver::assemble(const std::array<GhostedField, 3>& beta) {
-  const double solidDiagonal = solidDiagonalFraction * smallestFluidDiagonal(beta);
+  // Fluid rows in one pass; the solid diagonals, scaled by the smallest fluid diagonal over
+  // all ranks, once it is known.
+  double smallest = std::numeric_limits<double>::infinity();
   std::size_t at = 0;
   forEachEntry([&](int i, int j, int k, int d, int side) {
     if (d >= 0) {
       values_[at++] = -beta[static_cast<std::size_t>(d)].view().shifted(i, j, k, d, side);
+    } else if (d == fluidDiagonalEntry) {
+      values_[at] = fluidDiagonal(beta, i, j, k);
+      smallest = std::min(smallest, values_[at++]);
     } else {
-      values_[at++] = isFluid(i, j, k) ? fluidDiagonal(beta, i, j, k) : solidDiagonal;
+      ++at;
     }
   });
+  double global = smallest;
+  MPI_Allreduce(&smallest, &global, 1, MPI_DOUBLE, MPI_MIN, domain_.comm());
+  for (std::size_t solid : solidDiagonals_) values_[solid] = solidDiagonalFraction * global;
   SLOSH6_PETSC(MatSetValuesCOO(matrix_.get(), values_.data(), INSERT_VALUES));
-  SLOSH6_PETSC(MatCopy(matrix_.get(), smootherMatrix_.get(), SAME_NONZERO_PATTERN));
-  SLOSH6_PETSC(MatAssemblyBegin(smootherMatrix_.get(), MAT_FINAL_ASSEMBLY));
-  SLOSH6_PETSC(MatAssemblyEnd(smootherMatrix_.get(), MAT_FINAL_ASSEMBLY));
+  if (smootherMatrix_) {
+    SLOSH6_PETSC(MatCopy(matrix_.get(), smootherMatrix_.get(), SAME_NONZERO_PATTERN));
+    SLOSH6_PETSC(MatAssemblyBegin(smootherMatrix_.get(), MAT_FINAL_ASSEMBLY));
+    SLOSH6_PETSC(MatAssemblyEnd(smootherMatrix_.get(), MAT_FINAL_ASSEMBLY));
+  }
 }
 
 void PressureSolver::attachCoarseNullSpace() {

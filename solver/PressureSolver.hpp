@@ -60,13 +60,13 @@ class PressureSolver {
 
  private:
   /// visit(i, j, k, d, side) for each entry of the owned rows: d the axis and side the
-  /// face (0 low, 1 high) of an off-diagonal entry, d = -1 for the diagonal.
+  /// face (0 low, 1 high) of an off-diagonal entry; for the diagonal d = -1 (fluid row) or
+  /// -2 (decoupled row).
   template <class Visit>
   void forEachEntry(Visit&& visit) const;
   void preallocate();
   void assemble(const std::array<GhostedField, 3>& beta);
   void attachCoarseNullSpace();
-  [[nodiscard]] double smallestFluidDiagonal(const std::array<GhostedField, 3>& beta) const;
   [[nodiscard]] bool nearRoundOff(double residual) const;
 
   const TankDomain& domain_;
@@ -74,8 +74,10 @@ class PressureSolver {
   const std::array<GhostedField, 3>& apertures_;
   double rebuildFactor_;
   MatHandle matrix_;
-  std::vector<PetscScalar> values_;  ///< the matrix's entries in the order of forEachEntry
-  MatHandle smootherMatrix_;         ///< matrix_'s values without its null space (finest smoother)
+  std::vector<PetscScalar> values_;          ///< the matrix's entries in the order of forEachEntry
+  std::vector<std::size_t> solidDiagonals_;  ///< positions in values_ of decoupled rows' diagonals
+  /// matrix_'s values without its null space, for the finest multigrid smoother (multigrid only)
+  MatHandle smootherMatrix_;
   KspHandle ksp_;
   VecHandle rhs_, solution_, nullVector_, previous_, fluidMask_;  ///< mask: 1 on fluid cells
   bool havePrevious_ = false;  ///< previous_ holds the solution before the last one
