@@ -5,6 +5,7 @@ add_library(slosh6_solver STATIC
   HeightFunctions.cpp
   EmbeddedGeometry.cpp
   TankDomain.cpp
+  StencilOperator.cpp
   PressureSolver.cpp
   StokesLayer.cpp
 )

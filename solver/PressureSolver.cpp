@@ -1,9 +1,13 @@
 #include "PressureSolver.hpp"
 
 #include <algorithm>
+#include <iterator>
 #include <limits>
+#include <memory>
 #include <string>
 #include <vector>
+
+#include "FlowFields.hpp"
 
 namespace slosh6 {
 namespace {
@@ -58,6 +62,13 @@ double fluidDiagonal(const std::array<GhostedField, 3>& beta, int i, int j, int 
   return diagonal;
 }
 
+/// Tell PETSc that a shell matrix's coefficients changed (assembly raises its state, so
+/// that set-ups depending on it, the Jacobi diagonal and the Chebyshev bounds, are redone).
+void markChanged(Mat shell) {
+  SLOSH6_PETSC(MatAssemblyBegin(shell, MAT_FINAL_ASSEMBLY));
+  SLOSH6_PETSC(MatAssemblyEnd(shell, MAT_FINAL_ASSEMBLY));
+}
+
 /// Set a PETSc option unless the user gave it (command line, PETSC_OPTIONS).
 void defaultOption(const char* name, const char* value) {
   PetscBool given = PETSC_FALSE;
@@ -75,9 +86,15 @@ PressureSolver::PressureSolver(const TankDomain& domain, const GhostedField& ope
       apertures_(apertures),
       rebuildFactor_(rebuildFactor) {
   DM dm = domain.pressureDm();
-  SLOSH6_PETSC(DMCreateMatrix(dm, matrix_.out()));
-  preallocate();
-  SLOSH6_PETSC(MatSetOption(matrix_.get(), MAT_SYMMETRIC, PETSC_TRUE));
+  stencil_ = stencilOperatorsWanted() && buildStencilHierarchy();
+  if (stencil_) {
+    markCoupledFaces();
+    matrix_ = levels_.back()->createShell();
+  } else {
+    SLOSH6_PETSC(DMCreateMatrix(dm, matrix_.out()));
+    preallocate();
+    SLOSH6_PETSC(MatSetOption(matrix_.get(), MAT_SYMMETRIC, PETSC_TRUE));
+  }
   SLOSH6_PETSC(DMCreateGlobalVector(dm, rhs_.out()));
   SLOSH6_PETSC(VecDuplicate(rhs_.get(), solution_.out()));
   SLOSH6_PETSC(VecDuplicate(rhs_.get(), nullVector_.out()));
@@ -107,61 +124,141 @@ PressureSolver::PressureSolver(const TankDomain& domain, const GhostedField& ope
   SLOSH6_PETSC(KSPSetType(ksp_.get(), KSPCG));
   PC pc = nullptr;
   SLOSH6_PETSC(KSPGetPC(ksp_.get(), &pc));
-  const int levels = multigridLevels(domain.grid().n);
-  multigrid_ = levels >= 3;
-  if (multigrid_) {
-    // Geometric multigrid on the DMDA hierarchy, coarse operators by Galerkin projection
-    // (the coefficients jump 1000:1 at the interface): measured 2x faster than GAMG.
-    SLOSH6_PETSC(PCSetType(pc, PCMG));
-    SLOSH6_PETSC(PCMGSetLevels(pc, levels, nullptr));
-    SLOSH6_PETSC(PCMGSetGalerkin(pc, PC_MG_GALERKIN_BOTH));
-    SLOSH6_PETSC(MatDuplicate(matrix_.get(), MAT_DO_NOT_COPY_VALUES, smootherMatrix_.out()));
-    // The finest level's smoother gets a copy of the matrix without the null space: CG
-    // removes the constant once per iteration, from the preconditioned residual, and the
-    // coarsest level from its right side (coarseNullSpace_), so that the shifted LU there
-    // adds no large constant. With the null space on the smoother's matrix, each pre- and
-    // post-smoothing removed it again: five removals per iteration, 10 % of the solve at
-    // 64 x 32 x 64.
-    KSP fineSmoother = nullptr;
-    SLOSH6_PETSC(PCMGGetSmoother(pc, levels - 1, &fineSmoother));
-    SLOSH6_PETSC(KSPSetOperators(fineSmoother, smootherMatrix_.get(), smootherMatrix_.get()));
-    // W-cycles with two Chebyshev-Jacobi sweeps before and after on every level: with the
-    // piecewise-constant transfers the V-cycle's coarse corrections fall short, and the
-    // W-cycle's extra coarse visits cost little in 3D (measured, 20 steps of the capsule
-    // at 64 x 64 x 88 cells: 241 ms per solve against 507 with V-cycles of two
-    // Chebyshev-SOR sweeps, 12.0 against 10.8 iterations; rectangular tank 64 x 32 x 64:
-    // 88 against 157 ms). With the over-corrected coarse grids (correctionScale_) two
-    // sweeps take the time of one (5.5 against 8.6 iterations per step at 64 x 32 x 64)
-    // and keep the count flatter as the grid refines. Jacobi, unlike SOR, gives the same
-    // smoother on any decomposition.
-    SLOSH6_PETSC(PCMGSetCycleType(pc, PC_MG_CYCLE_W));
-    defaultOption("-pressure_mg_levels_pc_type", "jacobi");
-    defaultOption("-pressure_mg_levels_ksp_max_it", "2");
-    readCorrectionScale();
-    // PETSc's eigenvalue estimate for the Chebyshev smoother (from a random vector, so it
-    // depends on the decomposition) can undershoot with cut cells enough to make the
-    // smoother, and CG's preconditioner, indefinite. A 20 % margin on the largest
-    // eigenvalue (PETSc's default is 10 %) keeps it positive.
-    defaultOption("-pressure_mg_levels_ksp_chebyshev_esteig", "0,0.1,0,1.2");
-    // The coarsest Galerkin operator is singular (pure Neumann on the fluid cells): LU with
-    // its zero pivot shifted solves it up to the constant. (A pseudo-inverse by SVD does the
-    // same but is dense: at the capsule's 11 x 11 x 16 coarsest level of 88 x 88 x 128
-    // cells it took 20 s to set up and half of each multigrid cycle.) Every rank solves the
-    // whole coarsest problem (PCREDUNDANT): a distributed LU there took 30 % of the solve
-    // on two ranks.
-    defaultOption("-pressure_mg_coarse_pc_type", "redundant");
-    defaultOption("-pressure_mg_coarse_redundant_pc_type", "lu");
-    defaultOption("-pressure_mg_coarse_redundant_pc_factor_shift_type", "nonzero");
+  if (stencil_) {
+    multigrid_ = true;
+    setupStencilMultigrid(pc);
   } else {
-    SLOSH6_PETSC(PCSetType(pc, PCGAMG));
+    const int levels = multigridLevels(domain.grid().n);
+    multigrid_ = levels >= 3;
+    if (multigrid_) {
+      setupGalerkinMultigrid(pc, levels);
+    } else {
+      SLOSH6_PETSC(PCSetType(pc, PCGAMG));
+    }
   }
+  if (multigrid_) setMultigridDefaults();
   SLOSH6_PETSC(
       KSPSetTolerances(ksp_.get(), relativeTolerance, PETSC_DEFAULT, PETSC_DEFAULT, maxIterations));
   SLOSH6_PETSC(KSPSetNormType(ksp_.get(), KSP_NORM_UNPRECONDITIONED));
-  SLOSH6_PETSC(KSPSetDM(ksp_.get(), dm));
-  SLOSH6_PETSC(KSPSetDMActive(ksp_.get(), PETSC_FALSE));
+  if (!stencil_) {
+    SLOSH6_PETSC(KSPSetDM(ksp_.get(), dm));
+    SLOSH6_PETSC(KSPSetDMActive(ksp_.get(), PETSC_FALSE));
+  }
   SLOSH6_PETSC(KSPSetInitialGuessNonzero(ksp_.get(), PETSC_TRUE));
   SLOSH6_PETSC(KSPSetFromOptions(ksp_.get()));
+}
+
+bool PressureSolver::stencilOperatorsWanted() const {
+  std::array<char, 64> operators{}, pcType{};
+  PetscBool givenOperators = PETSC_FALSE, givenPc = PETSC_FALSE;
+  SLOSH6_PETSC(PetscOptionsGetString(nullptr, "pressure_", "-mg_operators", operators.data(),
+                                     operators.size(), &givenOperators));
+  SLOSH6_PETSC(PetscOptionsGetString(nullptr, "pressure_", "-pc_type", pcType.data(), pcType.size(),
+                                     &givenPc));
+  const std::string chosen = givenOperators ? operators.data() : "stencil";
+  if (chosen != "stencil" && chosen != "galerkin") {
+    throw PetscFailure("PETSc option -pressure_mg_operators must be stencil or galerkin, got '" +
+                       chosen + "'");
+  }
+  // Another preconditioner than PCMG (GAMG, hypre, ...) needs the assembled matrix.
+  return chosen == "stencil" && (!givenPc || std::string(pcType.data()) == PCMG);
+}
+
+void PressureSolver::setupGalerkinMultigrid(PC pc, int levels) {
+  // Geometric multigrid on the DMDA hierarchy, coarse operators by Galerkin projection
+  // of the assembled matrix (the coefficients jump 1000:1 at the interface), divided by
+  // the over-correction factor after each set-up (scaleCoarseOperators).
+  SLOSH6_PETSC(PCSetType(pc, PCMG));
+  SLOSH6_PETSC(PCMGSetLevels(pc, levels, nullptr));
+  SLOSH6_PETSC(PCMGSetGalerkin(pc, PC_MG_GALERKIN_BOTH));
+  SLOSH6_PETSC(MatDuplicate(matrix_.get(), MAT_DO_NOT_COPY_VALUES, smootherMatrix_.out()));
+  // The finest level's smoother gets a copy of the matrix without the null space: CG
+  // removes the constant once per iteration, from the preconditioned residual, and the
+  // coarsest level from its right side (coarseNullSpace_), so that the shifted LU there
+  // adds no large constant. With the null space on the smoother's matrix, each pre- and
+  // post-smoothing removed it again: five removals per iteration, 10 % of the solve at
+  // 64 x 32 x 64.
+  KSP fineSmoother = nullptr;
+  SLOSH6_PETSC(PCMGGetSmoother(pc, levels - 1, &fineSmoother));
+  SLOSH6_PETSC(KSPSetOperators(fineSmoother, smootherMatrix_.get(), smootherMatrix_.get()));
+}
+
+void PressureSolver::setupStencilMultigrid(PC pc) {
+  // The same cycle as setupGalerkinMultigrid's on matrix-free levels: PCMG with the
+  // stencils' own coarse operators (PC_MG_GALERKIN_NONE) and piecewise-constant
+  // prolongations; the finest level's operator without the null space, as there.
+  const auto levels = static_cast<PetscInt>(levels_.size());
+  SLOSH6_PETSC(PCSetType(pc, PCMG));
+  SLOSH6_PETSC(PCMGSetLevels(pc, levels, nullptr));
+  SLOSH6_PETSC(PCMGSetGalerkin(pc, PC_MG_GALERKIN_NONE));
+  for (PetscInt l = 0; l < levels; ++l) {
+    const auto ul = static_cast<std::size_t>(l);
+    levelShells_.push_back(levels_[ul]->createShell());
+    if (l > 0) {
+      prolongations_.push_back(levels_[ul]->prolongationFrom(*levels_[ul - 1]));
+      SLOSH6_PETSC(PCMGSetInterpolation(pc, l, prolongations_.back().get()));
+    }
+    // The coarsest level's preconditioning matrix (its LU) is assembled at each set-up.
+    if (l > 0) {
+      KSP smoother = nullptr;
+      SLOSH6_PETSC(PCMGGetSmoother(pc, l, &smoother));
+      SLOSH6_PETSC(KSPSetOperators(smoother, levelShells_.back().get(), levelShells_.back().get()));
+    }
+  }
+}
+
+void PressureSolver::setMultigridDefaults() {
+  // W-cycles with two Chebyshev-Jacobi sweeps before and after on every level: with the
+  // piecewise-constant transfers the V-cycle's coarse corrections fall short, and the
+  // W-cycle's extra coarse visits cost little in 3D (measured, 20 steps of the capsule
+  // at 64 x 64 x 88 cells: 241 ms per solve against 507 with V-cycles of two
+  // Chebyshev-SOR sweeps, 12.0 against 10.8 iterations; rectangular tank 64 x 32 x 64:
+  // 88 against 157 ms). With the over-corrected coarse grids (correctionScale_) two
+  // sweeps take the time of one (5.5 against 8.6 iterations per step at 64 x 32 x 64)
+  // and keep the count flatter as the grid refines. Jacobi, unlike SOR, gives the same
+  // smoother on any decomposition.
+  PC pc = nullptr;
+  SLOSH6_PETSC(KSPGetPC(ksp_.get(), &pc));
+  SLOSH6_PETSC(PCMGSetCycleType(pc, PC_MG_CYCLE_W));
+  defaultOption("-pressure_mg_levels_pc_type", "jacobi");
+  defaultOption("-pressure_mg_levels_ksp_max_it", "2");
+  readCorrectionScale();
+  // PETSc's eigenvalue estimate for the Chebyshev smoother (from a random vector, so it
+  // depends on the decomposition) can undershoot with cut cells enough to make the
+  // smoother, and CG's preconditioner, indefinite. A 20 % margin on the largest
+  // eigenvalue (PETSc's default is 10 %) keeps it positive.
+  defaultOption("-pressure_mg_levels_ksp_chebyshev_esteig", "0,0.1,0,1.2");
+  // The coarsest Galerkin operator is singular (pure Neumann on the fluid cells): LU with
+  // its zero pivot shifted solves it up to the constant. (A pseudo-inverse by SVD does the
+  // same but is dense: at the capsule's 11 x 11 x 16 coarsest level of 88 x 88 x 128
+  // cells it took 20 s to set up and half of each multigrid cycle.) Every rank solves the
+  // whole coarsest problem (PCREDUNDANT): a distributed LU there took 30 % of the solve
+  // on two ranks.
+  defaultOption("-pressure_mg_coarse_pc_type", "redundant");
+  defaultOption("-pressure_mg_coarse_redundant_pc_type", "lu");
+  defaultOption("-pressure_mg_coarse_redundant_pc_factor_shift_type", "nonzero");
+}
+
+bool PressureSolver::buildStencilHierarchy() {
+  std::array<std::vector<PetscInt>, 3> ownership;
+  const PetscInt* ranges[3] = {nullptr, nullptr, nullptr};
+  PetscInt ranks[3] = {0, 0, 0};
+  SLOSH6_PETSC(DMDAGetInfo(domain_.pressureDm(), nullptr, nullptr, nullptr, nullptr, &ranks[0],
+                           &ranks[1], &ranks[2], nullptr, nullptr, nullptr, nullptr, nullptr,
+                           nullptr));
+  SLOSH6_PETSC(DMDAGetOwnershipRanges(domain_.pressureDm(), &ranges[0], &ranges[1], &ranges[2]));
+  for (std::size_t d = 0; d < 3; ++d) ownership[d].assign(ranges[d], ranges[d] + ranks[d]);
+  std::vector<std::unique_ptr<StencilOperator>> fineFirst;
+  fineFirst.push_back(std::make_unique<StencilOperator>(domain_.comm(), ownership));
+  while (static_cast<int>(fineFirst.size()) < maxLevels) {
+    ownership = fineFirst.back()->coarseOwnership(coarsestCells);
+    if (ownership[0].empty()) break;
+    fineFirst.push_back(std::make_unique<StencilOperator>(domain_.comm(), ownership));
+  }
+  if (fineFirst.size() < 3) return false;
+  levels_.assign(std::make_move_iterator(fineFirst.rbegin()),
+                 std::make_move_iterator(fineFirst.rend()));
+  return true;
 }
 
 bool PressureSolver::isFluid(int i, int j, int k) const {
@@ -241,6 +338,92 @@ void PressureSolver::assemble(const std::array<GhostedField, 3>& beta) {
   }
 }
 
+void PressureSolver::markCoupledFaces() {
+  // A face couples two cells of the operator when it is open and both are fluid cells;
+  // the rows' own diagonals hold any other open face (excess, fillFineStencil).
+  const IndexBox& o = domain_.owned();
+  for (int d = 0; d < 3; ++d) {
+    const auto ud = static_cast<std::size_t>(d);
+    IndexBox box = o;
+    ++box.size[ud];
+    const Array3<const double> a = apertures_[ud].view();
+    coupled_[ud].reserve(box.count());
+    for (int k = box.start[2]; k < box.start[2] + box.size[2]; ++k) {
+      for (int j = box.start[1]; j < box.start[1] + box.size[1]; ++j) {
+        for (int i = box.start[0]; i < box.start[0] + box.size[0]; ++i) {
+          std::array<int, 3> low{i, j, k};
+          --low[ud];
+          coupled_[ud].push_back(a(i, j, k) > 0.0 && isFluid(i, j, k) &&
+                                 isFluid(low[0], low[1], low[2]));
+        }
+      }
+    }
+  }
+  fluidCell_.reserve(o.count());
+  forEachCell(o, [&](int i, int j, int k) { fluidCell_.push_back(isFluid(i, j, k)); });
+}
+
+void PressureSolver::fillFineStencil(const std::array<GhostedField, 3>& beta) {
+  StencilOperator& fine = *levels_.back();
+  const IndexBox& o = domain_.owned();
+  for (int d = 0; d < 3; ++d) {
+    const auto ud = static_cast<std::size_t>(d);
+    IndexBox box = o;
+    ++box.size[ud];
+    const Array3<const double> b = beta[ud].view();
+    std::vector<double>& face = fine.face(d);
+    std::size_t f = 0;
+    forEachCell(box, [&](int i, int j, int k) {
+      face[f] = coupled_[ud][f] != 0 ? b(i, j, k) : 0.0;
+      ++f;
+    });
+  }
+  // Fluid rows: their open faces that couple to no fluid cell. Decoupled rows: a small
+  // diagonal, scaled by the smallest fluid diagonal over all ranks, once it is known.
+  std::vector<double>& excess = fine.excess();
+  double smallest = std::numeric_limits<double>::infinity();
+  std::size_t c = 0;
+  forEachCell(o, [&](int i, int j, int k) {
+    double open = 0.0;
+    if (fluidCell_[c] != 0) {
+      smallest = std::min(smallest, fluidDiagonal(beta, i, j, k));
+      for (int d = 0; d < 3; ++d) {
+        const auto ud = static_cast<std::size_t>(d);
+        IndexBox box = o;
+        ++box.size[ud];
+        const Array3<const double> b = beta[ud].view();
+        const auto low = static_cast<std::size_t>(box.linearIndex(i, j, k));
+        const auto high = low + static_cast<std::size_t>(box.stride(d));
+        if (coupled_[ud][low] == 0) open += b(i, j, k);
+        if (coupled_[ud][high] == 0) open += b.shifted(i, j, k, d, 1);
+      }
+    }
+    excess[c++] = open;
+  });
+  double global = smallest;
+  MPI_Allreduce(&smallest, &global, 1, MPI_DOUBLE, MPI_MIN, domain_.comm());
+  for (std::size_t cell = 0; cell < excess.size(); ++cell) {
+    if (fluidCell_[cell] == 0) excess[cell] = solidDiagonalFraction * global;
+  }
+  fine.updateDiagonal();
+  // The coefficients changed under both of the finest level's matrices.
+  markChanged(matrix_.get());
+  markChanged(levelShells_.back().get());
+}
+
+void PressureSolver::coarsenStencils() {
+  for (std::size_t l = levels_.size() - 1; l-- > 0;) {
+    levels_[l]->coarsen(*levels_[l + 1], correctionScale_);
+    markChanged(levelShells_[l].get());
+  }
+  coarseMatrix_ = levels_.front()->assemble();
+  PC pc = nullptr;
+  KSP coarse = nullptr;
+  SLOSH6_PETSC(KSPGetPC(ksp_.get(), &pc));
+  SLOSH6_PETSC(PCMGGetCoarseSolve(pc, &coarse));
+  SLOSH6_PETSC(KSPSetOperators(coarse, levelShells_.front().get(), coarseMatrix_.get()));
+}
+
 void PressureSolver::readCorrectionScale() {
   PetscBool given = PETSC_FALSE;
   SLOSH6_PETSC(
@@ -311,7 +494,11 @@ bool PressureSolver::nearRoundOff(double residual) const {
 PressureSolveStats PressureSolver::solve(const std::array<GhostedField, 3>& beta,
                                          const GhostedField& b, GhostedField& p) {
   PressureSolveStats stats;
-  assemble(beta);
+  if (stencil_) {
+    fillFineStencil(beta);
+  } else {
+    assemble(beta);
+  }
   stats.preconditionerRebuilt = rebuildNext_;
   SLOSH6_PETSC(KSPSetReusePreconditioner(ksp_.get(), rebuildNext_ ? PETSC_FALSE : PETSC_TRUE));
   SLOSH6_PETSC(KSPSetOperators(ksp_.get(), matrix_.get(), matrix_.get()));
@@ -327,9 +514,10 @@ PressureSolveStats PressureSolver::solve(const std::array<GhostedField, 3>& beta
     havePrevious_ = true;
   }
   if (stats.preconditionerRebuilt && multigrid_) {
+    if (stencil_) coarsenStencils();
     SLOSH6_PETSC(KSPSetUp(ksp_.get()));
     attachCoarseNullSpace();
-    scaleCoarseOperators();
+    if (!stencil_) scaleCoarseOperators();
   }
   SLOSH6_PETSC(KSPSolve(ksp_.get(), rhs_.get(), solution_.get()));
   // The decoupled non-fluid rows keep what the coarse corrections put there: p = 0 there.

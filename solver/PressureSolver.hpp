@@ -27,8 +27,11 @@
  * The history is dropped when the flow is restored to a saved state.
  */
 #include <array>
+#include <cstdint>
+#include <memory>
 #include <vector>
 
+#include "StencilOperator.hpp"
 #include "TankDomain.hpp"
 
 namespace slosh6 {
@@ -67,6 +70,16 @@ class PressureSolver {
   void forEachEntry(Visit&& visit) const;
   void preallocate();
   void assemble(const std::array<GhostedField, 3>& beta);
+  /// The stencil hierarchy (finest level on the pressure DMDA's ownership), as deep as the
+  /// grid and its decomposition halve; false if that gives fewer than 3 levels.
+  bool buildStencilHierarchy();
+  void markCoupledFaces();
+  [[nodiscard]] bool stencilOperatorsWanted() const;
+  void setupGalerkinMultigrid(PC pc, int levels);
+  void setupStencilMultigrid(PC pc);
+  void setMultigridDefaults();
+  void fillFineStencil(const std::array<GhostedField, 3>& beta);
+  void coarsenStencils();
   void attachCoarseNullSpace();
   void readCorrectionScale();
   void scaleCoarseOperators();
@@ -87,6 +100,16 @@ class PressureSolver {
   NullSpaceHandle nullSpace_;
   NullSpaceHandle coarseNullSpace_;  ///< the constant on the coarsest multigrid level
   bool multigrid_ = false;
+  /// Multigrid on matrix-free stencil levels (StencilOperator) instead of PCMG's Galerkin
+  /// products of the assembled matrix (-pressure_mg_operators stencil | galerkin).
+  bool stencil_ = false;
+  std::vector<std::unique_ptr<StencilOperator>> levels_;  ///< [0] the coarsest
+  std::vector<MatHandle> levelShells_;    ///< each level's operator; the finest without null space
+  std::vector<MatHandle> prolongations_;  ///< [l]: from level l to l + 1
+  MatHandle coarseMatrix_;                ///< the coarsest level assembled, for its LU
+  /// Faces that couple two fluid cells, on the finest level's face boxes (StencilOperator::face)
+  std::array<std::vector<std::uint8_t>, 3> coupled_;
+  std::vector<std::uint8_t> fluidCell_;  ///< owned cells, i fastest
   /// divisor of each Galerkin coarse operator (-pressure_mg_correction_scale)
   PetscReal correctionScale_ = 1.0;
   int baselineIterations_ = -1;

@@ -1,0 +1,80 @@
+#pragma once
+/*
+ * StencilOperator: one level of the pressure operator as a symmetric 7-point stencil,
+ * applied without an assembled matrix (a PETSc MATSHELL):
+ *   (A x)_c = d_c x_c - sum over the faces f of c of  a_f x_nb(f),
+ *   d_c = e_c + sum_f a_f,
+ * with a_f >= 0 one coefficient per face (shared by the two cells) and e_c >= 0 what the
+ * row's diagonal holds beyond its faces (the decoupled rows' small diagonal). A matrix-free
+ * product reads 5 numbers per cell (three face arrays, the diagonal, x; y written) instead
+ * of AIJ's 7 values, 7 column indices and a row pointer: about half the memory traffic of
+ * the solve's dominant kernel.
+ *
+ * Coarse levels (piecewise-constant prolongation P, children 2I, 2I+1 along each axis)
+ * come from the level above by the Galerkin product, which for this stencil is again a
+ * 7-point stencil (the Galerkin coarse-grid approximation; Wesseling, An Introduction to
+ * Multigrid Methods, 1992):
+ *   a_F = (sum of the 4 fine faces inside coarse face F) / s,
+ *   e_C = (sum of the 8 children's e_c) / s,
+ * s the over-correction factor (s = 1: P^T A P exactly). Each level lives on its own DMDA
+ * (ghosted boundaries, star stencil, width 1) whose ownership ranges are half the finer
+ * level's, so that a cell's children are all on its rank.
+ */
+#include <array>
+#include <vector>
+
+#include "Array3.hpp"
+#include "Petsc.hpp"
+
+namespace slosh6 {
+
+class StencilOperator {
+ public:
+  /// ownership[d]: cells of each rank along axis d (the DMDA's lx, ly, lz).
+  StencilOperator(MPI_Comm comm, const std::array<std::vector<PetscInt>, 3>& ownership);
+  StencilOperator(const StencilOperator&) = delete;
+  StencilOperator& operator=(const StencilOperator&) = delete;
+
+  /// The level below this one, or an empty array when the ownership ranges or the cell
+  /// counts do not halve into at least `minCells` cells per axis.
+  [[nodiscard]] std::array<std::vector<PetscInt>, 3> coarseOwnership(int minCells) const;
+
+  /// Owned cells (global indices) and the coefficients on them, for the finest level's
+  /// owner to fill: face(d) on the owned box grown by one face along d (the low face of
+  /// each owned cell and the high face of the last), i fastest.
+  [[nodiscard]] const IndexBox& owned() const { return owned_; }
+  [[nodiscard]] std::vector<double>& face(int d) { return face_[static_cast<std::size_t>(d)]; }
+  [[nodiscard]] std::vector<double>& excess() { return excess_; }
+  /// d_c from the faces and the excess (after the coefficients changed).
+  void updateDiagonal();
+  /// This level's coefficients as the over-corrected Galerkin product of `fine`.
+  void coarsen(const StencilOperator& fine, double correctionScale);
+
+  /// A new MATSHELL applying this operator (it must outlive the matrix): y = A x,
+  /// r = b - A x and the diagonal.
+  [[nodiscard]] MatHandle createShell() const;
+  /// The same operator assembled (AIJ on this level's DMDA), for a direct coarse solve.
+  [[nodiscard]] MatHandle assemble() const;
+  /// Piecewise-constant prolongation from `coarse` to this level.
+  [[nodiscard]] MatHandle prolongationFrom(const StencilOperator& coarse) const;
+
+  void multiply(Vec x, Vec y) const;
+  void residual(Vec b, Vec x, Vec r) const;
+  void diagonal(Vec d) const;
+
+ private:
+  /// Apply the stencil to the ghosted copy of x, row by row: out[c] = f(c, (A x)_c).
+  template <class Out>
+  void sweep(Vec x, Out&& out) const;
+  [[nodiscard]] std::size_t faceIndex(int d, int i, int j, int k) const;
+
+  MPI_Comm comm_;
+  std::array<std::vector<PetscInt>, 3> ownership_;
+  DmHandle dm_;
+  IndexBox owned_;
+  std::array<std::vector<double>, 3> face_;
+  std::vector<double> excess_, diagonal_;
+  VecHandle local_;  ///< ghosted work copy of x
+};
+
+}  // namespace slosh6
