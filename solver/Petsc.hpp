@@ -67,6 +67,8 @@ using DmHandle = PetscHandle<DM, DMDestroy>;
 using VecHandle = PetscHandle<Vec, VecDestroy>;
 using MatHandle = PetscHandle<Mat, MatDestroy>;
 using KspHandle = PetscHandle<KSP, KSPDestroy>;
+using VecScatterHandle = PetscHandle<VecScatter, VecScatterDestroy>;
+using IsHandle = PetscHandle<IS, ISDestroy>;
 using NullSpaceHandle = PetscHandle<MatNullSpace, MatNullSpaceDestroy>;
 
 /// PetscInitialize / PetscFinalize around a scope (after MPI_Init, before MPI_Finalize).

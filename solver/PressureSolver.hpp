@@ -11,13 +11,18 @@
  * copy of the matrix without it). The nonzero pattern is the geometry's and fixed: it is
  * set once (MatSetPreallocationCOOLocal) and the values are written in one call per step.
  *
- * Solved with PETSc KSP on the tank's DMDA: CG preconditioned by geometric multigrid on
- * the DMDA hierarchy (PCMG, piecewise-constant transfer, Galerkin coarse operators divided by
- * an over-correction factor, -pressure_mg_correction_scale, default 1.8; W-cycles with two
- * Chebyshev-Jacobi sweeps, LU on the coarsest level; as many levels as the grid halves
- * into, at least 3) or, on grids that do not coarsen,
- * algebraic multigrid (GAMG). Every choice can be changed through PETSc options with the
- * prefix `pressure_` (e.g. -pressure_pc_type hypre, -pressure_pc_type gamg,
+ * Solved with PETSc KSP on the tank's DMDA: CG preconditioned by geometric multigrid
+ * (PCMG, piecewise-constant transfer, Galerkin coarse operators divided by an
+ * over-correction factor, -pressure_mg_correction_scale, default 1.8; W-cycles with two
+ * Chebyshev-Jacobi sweeps, LU on the coarsest level; as many levels as the grid and its
+ * decomposition halve into, at least 3). By default the operator and every level are
+ * matrix-free 7-point stencils (StencilOperator: the same coarse operators, computed on the
+ * stencil, the product at half the memory traffic of AIJ's: box 64 x 32 x 64, 120 steps,
+ * pressure phase 70 -> 48 ms per step at 6.95 iterations either way); with
+ * -pressure_mg_operators galerkin the matrix is assembled (AIJ) and PCMG forms the Galerkin
+ * products itself, and so it is for any other preconditioner or, on grids that do not
+ * coarsen, algebraic multigrid (GAMG). Every choice can be changed through PETSc options
+ * with the prefix `pressure_` (e.g. -pressure_pc_type hypre, -pressure_pc_type gamg,
  * -pressure_mg_levels_ksp_type richardson). The preconditioner is set
  * up once and reused across steps while it still converges fast: it is rebuilt when the
  * iteration count exceeds `rebuildFactor` times the count right after the last set-up.

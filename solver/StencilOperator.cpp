@@ -1,5 +1,6 @@
 #include "StencilOperator.hpp"
 
+#include <algorithm>
 #include <numeric>
 
 namespace slosh6 {
@@ -66,14 +67,75 @@ StencilOperator::StencilOperator(MPI_Comm comm,
   }
   excess_.assign(owned_.count(), 0.0);
   diagonal_.assign(owned_.count(), 0.0);
-  SLOSH6_PETSC(DMCreateLocalVector(dm_.get(), local_.out()));
-  PetscInt localSize = 0;
-  SLOSH6_PETSC(VecGetLocalSize(local_.get(), &localSize));
-  if (localSize != static_cast<PetscInt>(owned_.grown(1).count())) {
-    throw PetscFailure("StencilOperator: the DMDA's ghosted box is not the owned box grown by one");
+  zeros_.assign(static_cast<std::size_t>(owned_.size[0]), 0.0);
+  spanBegin_.assign(static_cast<std::size_t>(owned_.size[1]) * owned_.size[2], 0);
+  spanEnd_.assign(spanBegin_.size(), owned_.size[0]);
+  createGhostScatter();
+}
+
+void StencilOperator::createGhostScatter() {
+  const std::array<PetscInt, 3> n = totalCells(ownership_);
+  const IndexBox ghosted = owned_.grown(1);  // the DMDA's local box (ghosted boundaries)
+  std::vector<PetscInt> localIndices;
+  for (int d = 0; d < 3; ++d) {
+    const auto ud = static_cast<std::size_t>(d);
+    for (int side : {0, 1}) {
+      const int plane = side == 0 ? owned_.start[ud] - 1 : owned_.start[ud] + owned_.size[ud];
+      if (plane < 0 || plane >= n[ud]) continue;
+      ghostPlane_[static_cast<std::size_t>(2 * d + side)] =
+          static_cast<std::ptrdiff_t>(localIndices.size());
+      IndexBox box = owned_;
+      box.start[ud] = plane;
+      box.size[ud] = 1;
+      for (int k = box.start[2]; k < box.start[2] + box.size[2]; ++k) {
+        for (int j = box.start[1]; j < box.start[1] + box.size[1]; ++j) {
+          for (int i = box.start[0]; i < box.start[0] + box.size[0]; ++i) {
+            localIndices.push_back(static_cast<PetscInt>(ghosted.linearIndex(i, j, k)));
+          }
+        }
+      }
+    }
   }
-  // The ghosts beyond the outer boundary are never filled; their faces' coefficients are 0.
-  SLOSH6_PETSC(VecSet(local_.get(), 0.0));
+  const auto count = static_cast<PetscInt>(localIndices.size());
+  SLOSH6_PETSC(VecCreateSeq(PETSC_COMM_SELF, count, ghost_.out()));
+  if (count == 0) return;  // one rank: no neighbours
+  ISLocalToGlobalMapping map = nullptr;
+  SLOSH6_PETSC(DMGetLocalToGlobalMapping(dm_.get(), &map));
+  std::vector<PetscInt> globalIndices(localIndices.size());
+  SLOSH6_PETSC(ISLocalToGlobalMappingApply(map, count, localIndices.data(), globalIndices.data()));
+  IsHandle from;
+  SLOSH6_PETSC(
+      ISCreateGeneral(PETSC_COMM_SELF, count, globalIndices.data(), PETSC_COPY_VALUES, from.out()));
+  VecHandle layout;
+  SLOSH6_PETSC(DMCreateGlobalVector(dm_.get(), layout.out()));
+  SLOSH6_PETSC(
+      VecScatterCreate(layout.get(), from.get(), ghost_.get(), nullptr, ghostScatter_.out()));
+}
+
+void StencilOperator::updateSpans() {
+  const int m = owned_.size[0], n = owned_.size[1], p = owned_.size[2];
+  for (int k = 0; k < p; ++k) {
+    for (int j = 0; j < n; ++j) {
+      const auto r = static_cast<std::size_t>(k) * n + j;
+      int first = m, last = 0;
+      for (int i = 0; i < m; ++i) {
+        bool coupled = false;
+        for (int d = 0; d < 3 && !coupled; ++d) {
+          std::array<int, 3> c{owned_.start[0] + i, owned_.start[1] + j, owned_.start[2] + k};
+          const std::vector<double>& a = face_[static_cast<std::size_t>(d)];
+          const std::size_t low = faceIndex(d, c[0], c[1], c[2]);
+          coupled = a[low] != 0.0 ||
+                    a[low + static_cast<std::size_t>(faceBox(owned_, d).stride(d))] != 0.0;
+        }
+        if (coupled) {
+          first = std::min(first, i);
+          last = i + 1;
+        }
+      }
+      spanBegin_[r] = std::min(first, last);
+      spanEnd_[r] = last;
+    }
+  }
 }
 
 std::array<std::vector<PetscInt>, 3> StencilOperator::coarseOwnership(int minCells) const {
@@ -111,6 +173,7 @@ void StencilOperator::updateDiagonal() {
       }
     }
   }
+  updateSpans();
 }
 
 void StencilOperator::coarsen(const StencilOperator& fine, double correctionScale) {
@@ -157,28 +220,52 @@ void StencilOperator::coarsen(const StencilOperator& fine, double correctionScal
 
 template <class Out>
 void StencilOperator::sweep(Vec x, Out&& out) const {
-  SLOSH6_PETSC(DMGlobalToLocalBegin(dm_.get(), x, INSERT_VALUES, local_.get()));
-  SLOSH6_PETSC(DMGlobalToLocalEnd(dm_.get(), x, INSERT_VALUES, local_.get()));
-  const VecReadArray ghosted(local_.get());
+  if (ghostScatter_) {
+    SLOSH6_PETSC(
+        VecScatterBegin(ghostScatter_.get(), x, ghost_.get(), INSERT_VALUES, SCATTER_FORWARD));
+    SLOSH6_PETSC(
+        VecScatterEnd(ghostScatter_.get(), x, ghost_.get(), INSERT_VALUES, SCATTER_FORWARD));
+  }
+  const VecReadArray own(x), across(ghost_.get());
   const std::ptrdiff_t m = owned_.size[0], n = owned_.size[1], p = owned_.size[2];
-  const std::ptrdiff_t sy = m + 2, sz = (m + 2) * (n + 2);  // ghosted box: owned +- 1
-  const double* ax = face_[0].data();
-  const double* ay = face_[1].data();
-  const double* az = face_[2].data();
+  // The plane across face f, or nullptr beyond the grid's boundary.
+  const auto plane = [&](int f) -> const double* {
+    const std::ptrdiff_t at = ghostPlane_[static_cast<std::size_t>(f)];
+    return at < 0 ? nullptr : across.data() + at;
+  };
+  const double *west = plane(0), *east = plane(1), *south = plane(2), *north = plane(3),
+               *below = plane(4), *above = plane(5);
+  const double* zeros = zeros_.data();
   for (std::ptrdiff_t k = 0; k < p; ++k) {
     for (std::ptrdiff_t j = 0; j < n; ++j) {
-      const std::ptrdiff_t row = (k * n + j) * m;
-      const double* xc = ghosted.data() + (k + 1) * sz + (j + 1) * sy + 1;
-      const double* fx = ax + (k * n + j) * (m + 1);
-      const double* fy = ay + (k * (n + 1) + j) * m;
-      const double* fz = az + row;
+      const std::ptrdiff_t r = k * n + j, row = r * m;
+      const double* xc = own.data() + row;
       const double* dc = diagonal_.data() + row;
-      for (std::ptrdiff_t i = 0; i < m; ++i) {
-        const double ax_ = dc[i] * xc[i] - fx[i] * xc[i - 1] - fx[i + 1] * xc[i + 1] -
-                           fy[i] * xc[i - sy] - fy[i + m] * xc[i + sy] - fz[i] * xc[i - sz] -
-                           fz[i + m * n] * xc[i + sz];
-        out(row + i, ax_);
+      const auto first = static_cast<std::ptrdiff_t>(spanBegin_[static_cast<std::size_t>(r)]);
+      const auto last = static_cast<std::ptrdiff_t>(spanEnd_[static_cast<std::size_t>(r)]);
+      for (std::ptrdiff_t i = 0; i < first; ++i) out(row + i, dc[i] * xc[i]);
+      for (std::ptrdiff_t i = last; i < m; ++i) out(row + i, dc[i] * xc[i]);
+      if (first >= last) continue;
+      // The four neighbouring rows: in x itself, across a face, or zeros at the boundary.
+      const double* xs = j > 0 ? xc - m : (south ? south + k * m : zeros);
+      const double* xn = j < n - 1 ? xc + m : (north ? north + k * m : zeros);
+      const double* xb = k > 0 ? xc - m * n : (below ? below + j * m : zeros);
+      const double* xt = k < p - 1 ? xc + m * n : (above ? above + j * m : zeros);
+      const double xw = west ? west[r] : 0.0, xe = east ? east[r] : 0.0;
+      const double* fx = face_[0].data() + r * (m + 1);
+      const double* fy = face_[1].data() + (k * (n + 1) + j) * m;
+      const double* fz = face_[2].data() + row;
+      const std::ptrdiff_t up = m * n;
+      const auto cell = [&](std::ptrdiff_t i, double left, double right) {
+        return dc[i] * xc[i] - fx[i] * left - fx[i + 1] * right - fy[i] * xs[i] -
+               fy[i + m] * xn[i] - fz[i] * xb[i] - fz[i + up] * xt[i];
+      };
+      if (first == 0) out(row, cell(0, xw, m > 1 ? xc[1] : xe));
+      const std::ptrdiff_t end = std::min(last, m - 1);
+      for (std::ptrdiff_t i = std::max<std::ptrdiff_t>(first, 1); i < end; ++i) {
+        out(row + i, cell(i, xc[i - 1], xc[i + 1]));
       }
+      if (last == m && m > 1) out(row + m - 1, cell(m - 1, xc[m - 2], xe));
     }
   }
 }

@@ -8,7 +8,10 @@
  * row's diagonal holds beyond its faces (the decoupled rows' small diagonal). A matrix-free
  * product reads 5 numbers per cell (three face arrays, the diagonal, x; y written) instead
  * of AIJ's 7 values, 7 column indices and a row pointer: about half the memory traffic of
- * the solve's dominant kernel.
+ * the solve's dominant kernel. The product reads x where it lies, in the global vector; the
+ * neighbours across the rank's faces come from a scatter of those planes alone (nothing
+ * on one rank), and a row's cells outside its span of coupled cells (solid cells around a
+ * curved tank) take the diagonal alone.
  *
  * Coarse levels (piecewise-constant prolongation P, children 2I, 2I+1 along each axis)
  * come from the level above by the Galerkin product, which for this stencil is again a
@@ -63,10 +66,15 @@ class StencilOperator {
   void diagonal(Vec d) const;
 
  private:
-  /// Apply the stencil to the ghosted copy of x, row by row: out[c] = f(c, (A x)_c).
+  /// Apply the stencil to x row by row (i fastest): out(c, (A x)_c) for each owned cell c.
   template <class Out>
   void sweep(Vec x, Out&& out) const;
   [[nodiscard]] std::size_t faceIndex(int d, int i, int j, int k) const;
+  /// The scatter of x's values on the neighbouring ranks' cells across the owned box's
+  /// faces into ghost_, plane by plane (ghostPlane_).
+  void createGhostScatter();
+  /// Each row's [first, last) cells with a coupled face, from the coefficients.
+  void updateSpans();
 
   MPI_Comm comm_;
   std::array<std::vector<PetscInt>, 3> ownership_;
@@ -74,7 +82,13 @@ class StencilOperator {
   IndexBox owned_;
   std::array<std::vector<double>, 3> face_;
   std::vector<double> excess_, diagonal_;
-  VecHandle local_;  ///< ghosted work copy of x
+  std::vector<int> spanBegin_, spanEnd_;  ///< per row (j, k) of the owned box
+  /// Offset in ghost_ of the plane across face 2 d + side, or -1 where that face is the
+  /// grid's boundary (no neighbour: the face's coefficients are 0). Planes: i fastest.
+  std::array<std::ptrdiff_t, 6> ghostPlane_{-1, -1, -1, -1, -1, -1};
+  VecHandle ghost_;
+  VecScatterHandle ghostScatter_;
+  std::vector<double> zeros_;  ///< a row of zeros, read in place of planes beyond the boundary
 };
 
 }  // namespace slosh6

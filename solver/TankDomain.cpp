@@ -4,20 +4,52 @@
 
 namespace slosh6 {
 
-TankDomain::TankDomain(MPI_Comm comm, const UniformGrid& grid, int ghostWidth)
+std::array<int, 3> processGrid(const std::array<int, 3>& n, int ranks, int minShare,
+                               int unsplitAxis) {
+  std::array<int, 3> best{0, 0, 0};
+  bool bestWhole = false;
+  long bestCut = 0;
+  for (int px = 1; px <= ranks; ++px) {
+    for (int py = 1; px * py <= ranks; ++py) {
+      if (ranks % (px * py) != 0) continue;
+      const std::array<int, 3> p{px, py, ranks / (px * py)};
+      bool fits = true;
+      long cut = 0;
+      for (std::size_t d = 0; d < 3; ++d) {
+        fits = fits && n[d] / p[d] >= minShare;
+        cut += static_cast<long>(p[d] - 1) * n[(d + 1) % 3] * n[(d + 2) % 3];
+      }
+      if (!fits) continue;
+      const bool whole = unsplitAxis >= 0 && p[static_cast<std::size_t>(unsplitAxis)] == 1;
+      if (best[0] == 0 || (whole && !bestWhole) || (whole == bestWhole && cut < bestCut)) {
+        best = p;
+        bestWhole = whole;
+        bestCut = cut;
+      }
+    }
+  }
+  return best;
+}
+
+TankDomain::TankDomain(MPI_Comm comm, const UniformGrid& grid, int ghostWidth, int unsplitAxis)
     : comm_(comm), grid_(grid), ghostWidth_(ghostWidth) {
   MPI_Comm_rank(comm_, &rank_);
   MPI_Comm_size(comm_, &size_);
+  const std::array<int, 3> arrangement = processGrid(grid.n, size_, ghostWidth, unsplitAxis);
+  // No arrangement fits: PETSc's choice, and its error naming the share that is too small.
+  const auto ranks = [&arrangement](std::size_t d) {
+    return arrangement[d] > 0 ? PetscInt{arrangement[d]} : PETSC_DECIDE;
+  };
   SLOSH6_PETSC(DMDACreate3d(comm_, DM_BOUNDARY_GHOSTED, DM_BOUNDARY_GHOSTED, DM_BOUNDARY_GHOSTED,
-                            DMDA_STENCIL_BOX, grid.n[0], grid.n[1], grid.n[2], PETSC_DECIDE,
-                            PETSC_DECIDE, PETSC_DECIDE, 1, ghostWidth, nullptr, nullptr, nullptr,
-                            dm_.out()));
+                            DMDA_STENCIL_BOX, grid.n[0], grid.n[1], grid.n[2], ranks(0), ranks(1),
+                            ranks(2), 1, ghostWidth, nullptr, nullptr, nullptr, dm_.out()));
   SLOSH6_PETSC(DMSetUp(dm_.get()));
   const PetscInt *lx = nullptr, *ly = nullptr, *lz = nullptr;
   PetscInt px = 0, py = 0, pz = 0;
   SLOSH6_PETSC(DMDAGetInfo(dm_.get(), nullptr, nullptr, nullptr, nullptr, &px, &py, &pz, nullptr,
                            nullptr, nullptr, nullptr, nullptr, nullptr));
   SLOSH6_PETSC(DMDAGetOwnershipRanges(dm_.get(), &lx, &ly, &lz));
+  ranksPerAxis_ = {static_cast<int>(px), static_cast<int>(py), static_cast<int>(pz)};
   SLOSH6_PETSC(DMDACreate3d(comm_, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE, DM_BOUNDARY_NONE,
                             DMDA_STENCIL_STAR, grid.n[0], grid.n[1], grid.n[2], px, py, pz, 1, 1,
                             lx, ly, lz, pressureDm_.out()));

@@ -11,6 +11,16 @@
  * sequential PETSc Vec is wrapped around that storage so that ghost exchange is PETSc's
  * in-place DMLocalToLocal, without copies. Ghost cells beyond the grid's outer boundary
  * are not exchanged; they are filled by the field's OuterFill rule.
+ *
+ * Process grid (processGrid): of the arrangements px py pz = ranks whose shares hold at
+ * least the ghost width, the one with the smallest cut area (halo cells exchanged), among
+ * those that leave the axis `unsplitAxis` whole if there are any. The tank's solver names
+ * the axis nearest the free surface's normal: cut across the surface, each rank holds a
+ * share of the interface, of the liquid and of the gas, and the interface work (PLIC
+ * advection, height functions) splits with the cells; cut along it, one rank holds the
+ * liquid and the other the gas, both compute the interface band along their common face,
+ * and the rectangular tank's curvature phase took 5.3 ms per step on two ranks against
+ * 7.7 on one at 64 x 32 x 64 (PETSc's own choice, 1 x 1 x 2 there).
  */
 #include <mpi.h>
 
@@ -24,7 +34,8 @@ namespace slosh6 {
 
 class TankDomain {
  public:
-  TankDomain(MPI_Comm comm, const UniformGrid& grid, int ghostWidth);
+  /// unsplitAxis: the axis to leave whole where the ranks allow it (-1: none).
+  TankDomain(MPI_Comm comm, const UniformGrid& grid, int ghostWidth, int unsplitAxis = -1);
 
   [[nodiscard]] DM dm() const { return dm_.get(); }
   /// DMDA with the same decomposition but a star stencil of width 1: the pressure
@@ -37,6 +48,8 @@ class TankDomain {
   [[nodiscard]] int ghostWidth() const { return ghostWidth_; }
   [[nodiscard]] int rank() const { return rank_; }
   [[nodiscard]] int size() const { return size_; }
+  /// Ranks along x, y and z (the DMDA's process grid).
+  [[nodiscard]] const std::array<int, 3>& ranksPerAxis() const { return ranksPerAxis_; }
   /// True if the cell is inside the grid (not a ghost beyond the outer boundary).
   [[nodiscard]] bool inGrid(int i, int j, int k) const {
     return i >= 0 && j >= 0 && k >= 0 && i < grid_.n[0] && j < grid_.n[1] && k < grid_.n[2];
@@ -47,10 +60,16 @@ class TankDomain {
   UniformGrid grid_;
   int ghostWidth_;
   int rank_ = 0, size_ = 1;
+  std::array<int, 3> ranksPerAxis_{1, 1, 1};
   DmHandle dm_;
   DmHandle pressureDm_;
   IndexBox owned_, ghosted_;
 };
+
+/// Ranks along each axis for `ranks` ranks on a grid of n cells (see the header), or
+/// {0, 0, 0} when no arrangement gives every rank at least `minShare` cells per axis.
+std::array<int, 3> processGrid(const std::array<int, 3>& n, int ranks, int minShare,
+                               int unsplitAxis);
 
 /// What ghost cells beyond the grid's outer boundary hold.
 enum class OuterFill {

@@ -94,6 +94,23 @@ void removeSlivers(FlowFields& f, const UniformGrid& g) {
   });
 }
 
+/// The axis nearest the initial free surface's normal (the ranks' cuts go across it), or -1
+/// for a drop, which has no such axis.
+int surfaceNormalAxis(const InitialSurface& surface) {
+  switch (surface.kind) {
+    case InitialSurface::Kind::Drop:
+      return -1;
+    case InitialSurface::Kind::Paraboloid:
+      return 2;  // about the spin axis z
+    case InitialSurface::Kind::Flat:
+    case InitialSurface::Kind::File:
+      break;
+  }
+  Eigen::Index axis = 0;
+  if (surface.specificForce.cwiseAbs().maxCoeff(&axis) == 0.0) return -1;
+  return static_cast<int>(axis);
+}
+
 }  // namespace
 
 /// The grid cannot carry curvatures beyond 1/h (a sphere of radius 2 cells); larger values
@@ -152,7 +169,8 @@ TankFlowSolver::TankFlowSolver(MPI_Comm comm, const TankShape& shape, const Flui
                                double liquidVolume, const CfdSettings& settings,
                                const InitialSurface& surface, double startTime)
     : shape_(shape), fluids_(fluids), settings_(settings), time_(startTime) {
-  domain_ = std::make_unique<TankDomain>(comm, solverGrid(shape, settings), ghostWidth);
+  domain_ = std::make_unique<TankDomain>(comm, solverGrid(shape, settings), ghostWidth,
+                                         surfaceNormalAxis(surface));
   fields_ = std::make_unique<FlowFields>(*domain_);
   FlowFields& f = *fields_;
   const EmbeddedGeometry geometry = embedTank(shape, domain_->grid(), domain_->ghosted());

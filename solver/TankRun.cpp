@@ -236,9 +236,10 @@ TankRunSummary runTank(const TankRunDeck& deck, MPI_Comm comm, const TankRunOpti
   if (rank == 0) {
     std::filesystem::create_directories(options.outputDirectory);
     log << "slosh6 tank: " << deck.file << ": " << g.n[0] << "x" << g.n[1] << "x" << g.n[2]
-        << " cells of " << g.h << " m on " << size << " rank(s); tank volume "
-        << solver.discreteTankVolume() << " m^3 on the grid (" << deck.shape.volume()
-        << " exact)\n";
+        << " cells of " << g.h << " m on " << size << " rank(s) ("
+        << solver.domain().ranksPerAxis()[0] << "x" << solver.domain().ranksPerAxis()[1] << "x"
+        << solver.domain().ranksPerAxis()[2] << "); tank volume " << solver.discreteTankVolume()
+        << " m^3 on the grid (" << deck.shape.volume() << " exact)\n";
   }
   std::unique_ptr<TankHistory> history;
   const std::array<double, 2> startElevation = wallElevations(solver);  // collective

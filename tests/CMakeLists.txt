@@ -52,6 +52,7 @@ gtest_discover_tests(slosh6_solver_tests PROPERTIES LABELS unit DISCOVERY_TIMEOU
 add_executable(slosh6_mpi_tests
   mpi/test_mpi_main.cpp
   mpi/TestPressureSolver.cpp
+  mpi/TestStencilOperator.cpp
   mpi/TestTankFlow.cpp
   mpi/TestTankValidation.cpp
   mpi/TestWallWetting.cpp
