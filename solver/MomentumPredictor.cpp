@@ -3,6 +3,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <memory>
 #include <utility>
 
 #include "WallLayers.hpp"
@@ -93,6 +94,16 @@ class FaceStencil {
 
   [[nodiscard]] const IndexBox& box() const { return box_; }
 
+  /// Velocity component `axis` on the face between control volumes F and F + e_axis: the
+  /// mean of the two faces of the staggered grid that it lies between.
+  [[nodiscard]] double advectingVelocity(std::ptrdiff_t F, int axis) const {
+    const std::ptrdiff_t se = step(axis);
+    if (axis == d_) return 0.5 * (u_[d_][F] + u_[d_][F + se]);
+    const double* ue = u_[axis];
+    const std::ptrdiff_t left = F - step(d_);  // the e-faces of the cells on either side of F
+    return 0.5 * (ue[F + se] + ue[left + se]);
+  }
+
   /// Mass and momentum through the face between control volumes a and b = a + e_axis:
   /// mass flux U rho_donor, momentum flux U rho_donor phi with phi the MUSCL velocity from
   /// a's and b's side.
@@ -106,43 +117,47 @@ class FaceStencil {
     return {mass, mass * phi};
   }
 
-  /// div(rho u) and div(rho u u_d) on the face-centred control volume of face F.
-  [[nodiscard]] Transport divergence(std::ptrdiff_t F, double h) const {
-    Transport sum;
-    const auto add = [&](const Transport& high, const Transport& low) {
-      sum.mass += high.mass - low.mass;
-      sum.momentum += high.momentum - low.momentum;
-    };
-    const double* ud = u_[d_];
-    const std::ptrdiff_t sd = step(d_);
+  /// div(rho u) and div(rho u u_d) times h on the face-centred control volumes of the
+  /// owned faces, into mass[F] and momentum[F]: each flux through a face between two
+  /// control volumes is computed once (the high face of one is the low face of the next),
+  /// summed as out minus in axis by axis.
+  void transportDivergence(const IndexBox& owned, double* mass, double* momentum) const {
+    const std::size_t count = box_.count();
+    const std::unique_ptr<double[]> fluxMass = std::make_unique_for_overwrite<double[]>(count);
+    const std::unique_ptr<double[]> fluxMomentum = std::make_unique_for_overwrite<double[]>(count);
     for (int e = 0; e < 3; ++e) {
       const std::ptrdiff_t se = step(e);
-      if (e == d_) {
-        const double high = 0.5 * (ud[F] + ud[F + sd]);
-        const double low = 0.5 * (ud[F - sd] + ud[F]);
-        add(flux(high, F, d_), flux(low, F - sd, d_));
-      } else {
-        const double* ue = u_[e];
-        const std::ptrdiff_t left = F - sd;  // the e-faces of the cells on either side of F
-        const double high = 0.5 * (ue[F + se] + ue[left + se]);
-        const double low = 0.5 * (ue[F] + ue[left]);
-        add(flux(high, F, e), flux(low, F - se, e));
-      }
+      IndexBox faces = owned;  // the owned control volumes' high faces and the low ones below
+      --faces.start[static_cast<std::size_t>(e)];
+      ++faces.size[static_cast<std::size_t>(e)];
+      forEachCell(faces, [&](int i, int j, int k) {
+        const std::ptrdiff_t F = box_.linearIndex(i, j, k);
+        const Transport t = flux(advectingVelocity(F, e), F, e);
+        fluxMass[F] = t.mass;
+        fluxMomentum[F] = t.momentum;
+      });
+      forEachCell(owned, [&](int i, int j, int k) {
+        const std::ptrdiff_t F = box_.linearIndex(i, j, k);
+        const double dm = fluxMass[F] - fluxMass[F - se];
+        const double dp = fluxMomentum[F] - fluxMomentum[F - se];
+        mass[F] = e == 0 ? dm : mass[F] + dm;
+        momentum[F] = e == 0 ? dp : momentum[F] + dp;
+      });
     }
-    return {sum.mass / h, sum.momentum / h};
   }
 
-  /// Velocity after transport alone: (rho^n u^n - dt div(rho u u)) / (rho^n - dt div(rho u)).
-  [[nodiscard]] double transported(std::ptrdiff_t F, double h, double dt) const {
-    const Transport div = divergence(F, h);
+  /// Velocity after transport alone: (rho^n u^n - dt div(rho u u)) / (rho^n - dt div(rho u)),
+  /// from the divergences times h of transportDivergence.
+  [[nodiscard]] double transported(std::ptrdiff_t F, double massH, double momentumH, double h,
+                                   double dt) const {
     const double rho = rhoBefore(F);
-    const double mass = rho - dt * div.mass;
+    const double mass = rho - dt * (massH / h);
     if (!(mass > 0.0)) {
       throw DivergenceError(
           "momentum transport: a control volume lost all its mass in one step (Courant "
           "number too large for the donor-cell mass flux)");
     }
-    return (rho * u_[d_][F] - dt * div.momentum) / mass;
+    return (rho * u_[d_][F] - dt * (momentumH / h)) / mass;
   }
 
   /// div(tau)_d on the control volume of face F (not yet divided by rho_f); edge: the
@@ -236,6 +251,10 @@ void predictMomentum(const FlowFields& fields, const UniformGrid& grid, const In
   const Vec3& w = in.kinematics.omega;
   const Vec3& wdot = in.kinematics.omegaDot;
   const EdgeViscosities edges(fields, owned);
+  // Transport divergences of the owned faces, on the ghosted box's indexing.
+  const std::size_t ghosted = fields.rho.field().box().count();
+  const std::unique_ptr<double[]> divMass = std::make_unique_for_overwrite<double[]>(ghosted);
+  const std::unique_ptr<double[]> divMomentum = std::make_unique_for_overwrite<double[]>(ghosted);
   if (in.wallLayers != nullptr) in.wallLayers->loads() = {};
   for (int d = 0; d < 3; ++d) {
     const auto ud = static_cast<std::size_t>(d);
@@ -243,6 +262,7 @@ void predictMomentum(const FlowFields& fields, const UniformGrid& grid, const In
                         edges, d);
     const Array3<const double> aperture = fields.aperture[ud].view();
     Array3<double> out = uStar[ud].view();
+    s.transportDivergence(owned, divMass.get(), divMomentum.get());
     forEachCell(owned, [&](int i, int j, int k) {
       if (!(aperture(i, j, k) > 0.0)) {
         out(i, j, k) = 0.0;
@@ -264,8 +284,8 @@ void predictMomentum(const FlowFields& fields, const UniformGrid& grid, const In
         tension = in.surfaceTension * kappaF * (cR - cL) / h / rhoF;
       }
       const std::ptrdiff_t edge = edges.region().linearIndex(i, j, k);
-      out(i, j, k) =
-          s.transported(F, h, in.dt) + in.dt * (s.viscous(F, edge, h) / rhoF + body[d] + tension);
+      out(i, j, k) = s.transported(F, divMass[F], divMomentum[F], h, in.dt) +
+                     in.dt * (s.viscous(F, edge, h) / rhoF + body[d] + tension);
     });
     if (in.wallLayers != nullptr)
       applyWallLayers(fields, grid, edges, d, in.dt, *in.wallLayers, out);
