@@ -4,7 +4,11 @@
 Usage:
     bench_summary.py RUN_DIR [RUN_DIR ...] [--markdown FILE] [--json FILE]
 
-Each RUN_DIR holds summary.json (cost figures written by slosh6 tank) and tank.h5. For
+Each RUN_DIR holds summary.json (cost figures written by slosh6 tank) and tank.h5. Run
+directories named CASE-rN are repeats of CASE: the table gives the fastest of them (the
+most cell-steps per second per core; interference from other jobs only slows a run) with
+the range over all, and for a run on several ranks its parallel efficiency against the
+fastest 1-rank repeat of the same grid (CASE with -npN replaced by -np1). For
 runs whose name starts with "box" the slosh period and decay rate are fitted to the liquid's
 centre of mass along x (tank_validation.case_slosh_box), the period compared with
 T = 2 pi / sqrt((pi g/L) tanh(pi h/L)), L = 1 m, h = 0.5 m, g = 9.81, and with the same
@@ -20,6 +24,7 @@ decay rate with the laminar wall-layer estimate lambda_laminar
 
 import argparse
 import json
+import re
 import sys
 from pathlib import Path
 
@@ -70,12 +75,37 @@ def row(run):
     return r
 
 
+def case_name(run_name):
+    """The case of a run directory's name: without its repeat suffix -rN."""
+    return re.sub(r"-r\d+$", "", run_name)
+
+
+def fastest_repeats(rows):
+    """One row per case, the fastest repeat's, with the range over the repeats and the
+    parallel efficiency of multi-rank cases against the same grid's 1-rank case."""
+    cases = {}
+    for r in rows:
+        cases.setdefault(case_name(r["run"]), []).append(r)
+    best = {}
+    for case, repeats in cases.items():
+        rates = [r["cell_steps_per_s_per_core"] for r in repeats]
+        b = dict(max(repeats, key=lambda r: r["cell_steps_per_s_per_core"]))
+        b.update(run=case, repeats=len(repeats), rate_min=min(rates), rate_max=max(rates))
+        best[case] = b
+    for case, b in best.items():
+        one = best.get(re.sub(r"-np\d+$", "-np1", case))
+        if b["ranks"] > 1 and one is not None:
+            b["efficiency"] = b["cell_steps_per_s_per_core"] / one["cell_steps_per_s_per_core"]
+    return list(best.values())
+
+
 def markdown(rows):
-    head = ("| run | ranks | grid | steps | wall (s) | cell-steps/s/core | its/step | ms/step: "
+    head = ("| run | ranks | grid | steps | wall (s) | cell-steps/s/core | repeats: range | "
+            "efficiency | its/step | ms/step: "
             "advection, curvature+tension, momentum, pressure, integrals, output | "
             "bytes/cell | period (s) | error | error, two fluids | error, two fluids and wall layers | "
             "decay (1/s) |")
-    lines = [head, "|" + " --- |" * 15]
+    lines = [head, "|" + " --- |" * 17]
     for r in rows:
         ms = r["ms_per_step"]
         split = ", ".join(f"{ms[k]:.2f}" for k in ("advection", "curvature_tension", "momentum",
@@ -84,8 +114,12 @@ def markdown(rows):
                  f"{100 * r['period_error_two_fluid']:+.3f} % | "
                  f"{100 * r['period_error_case']:+.3f} % | {r['decay_rate']:.4f}"
                  if "period" in r else " | | | | ")
+        spread = (f"{r['repeats']}: {r['rate_min']:,.0f} - {r['rate_max']:,.0f}"
+                  if r.get("repeats", 1) > 1 else "1")
+        efficiency = f"{100 * r['efficiency']:.0f} %" if "efficiency" in r else ""
         lines.append(f"| {r['run']} | {r['ranks']} | {r['grid']} | {r['steps']} | {r['wall_s']:.1f} | "
-                     f"{r['cell_steps_per_s_per_core']:,.0f} | {r['poisson_its_per_step']:.1f} | "
+                     f"{r['cell_steps_per_s_per_core']:,.0f} | {spread} | {efficiency} | "
+                     f"{r['poisson_its_per_step']:.1f} | "
                      f"{split} | {r['peak_bytes_per_cell']:.0f} | {slosh} |")
     if any("period" in r for r in rows):
         lines.append("")
@@ -100,7 +134,7 @@ def main():
     parser.add_argument("--markdown")
     parser.add_argument("--json")
     args = parser.parse_args()
-    rows = [row(r) for r in args.runs]
+    rows = fastest_repeats([row(r) for r in args.runs])
     text = markdown(rows)
     print(text)
     if args.markdown:

@@ -7,19 +7,23 @@
 # 64^3 and 96^3 cells of its bounding box, each on 1 and 2 ranks, and writes
 # OUTPUT_DIR/results.md and OUTPUT_DIR/results.json: cell-steps per second per core,
 # seconds per step by phase, pressure iterations per step, peak memory per cell, and for
-# the box the slosh period (fit of the wall elevation) and its decay rate.
+# the box the slosh period and its decay rate (fits of the liquid centre of mass along x).
 # SLOSH6_BENCH_QUICK=1 runs only the smaller grids; SLOSH6_BENCH_BOX and
 # SLOSH6_BENCH_CAPSULE choose the grids ("32 64", "96", "" for none).
+# SLOSH6_BENCH_REPEATS (default 2) runs each case that many times, the 1- and 2-rank runs
+# of a grid alternating; the table gives the fastest repeat of each case and the range of
+# all (other jobs on a shared machine only ever slow a run down).
 set -euo pipefail
 source "$(dirname "$0")/../setup.sh"
 out=${1:-$SLOSH6_ROOT/out/bench}
 mkdir -p "$out"
 runs=()
-run() {  # name ranks deck overrides...
-  local name=$1 ranks=$2 deck=$3
-  shift 3
-  local dir="$out/$name-np$ranks"
-  echo "== $name on $ranks rank(s)" >&2
+repeats=${SLOSH6_BENCH_REPEATS:-2}
+run() {  # name ranks repeat deck overrides...
+  local name=$1 ranks=$2 repeat=$3 deck=$4
+  shift 4
+  local dir="$out/$name-np$ranks-r$repeat"
+  echo "== $name on $ranks rank(s), repeat $repeat" >&2
   mpiexec -n "$ranks" --oversubscribe "$SLOSH6_BIN" tank "$SLOSH6_ROOT/input/tank/$deck" "$@" \
     --output "$dir" 2>&1 | tail -2 >&2
   runs+=("$dir")
@@ -28,13 +32,18 @@ read -r -a sizes_box <<< "${SLOSH6_BENCH_BOX-32 64}"
 read -r -a sizes_capsule <<< "${SLOSH6_BENCH_CAPSULE-32 64 96}"
 if [ "${SLOSH6_BENCH_QUICK:-0}" = 1 ]; then sizes_box=(32); sizes_capsule=(32); fi
 for n in "${sizes_box[@]}"; do
-  for ranks in 1 2; do
-    run "box-$n" "$ranks" slosh_box.yaml --set "tank.cfd.cell_size=$(awk "BEGIN { print 1 / $n }")"
+  for repeat in $(seq 1 "$repeats"); do
+    for ranks in 1 2; do
+      run "box-$n" "$ranks" "$repeat" slosh_box.yaml \
+        --set "tank.cfd.cell_size=$(awk "BEGIN { print 1 / $n }")"
+    done
   done
 done
 for n in "${sizes_capsule[@]}"; do
-  for ranks in 1 2; do
-    run "capsule-$n" "$ranks" bench_capsule.yaml --set "tank.cfd.cells=$((n * n * n))"
+  for repeat in $(seq 1 "$repeats"); do
+    for ranks in 1 2; do
+      run "capsule-$n" "$ranks" "$repeat" bench_capsule.yaml --set "tank.cfd.cells=$((n * n * n))"
+    done
   done
 done
 "$SLOSH6_PYTHON" "$SLOSH6_ROOT/postproc/bench_summary.py" "${runs[@]}" \
