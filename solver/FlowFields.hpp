@@ -8,6 +8,7 @@
  *   p        pressure (cell centres), Pa
  *   kappa    interface curvature (cell centres), 1/m
  *   rho, mu  one-fluid density and viscosity (cell centres): rho = c rho_l + (1-c) rho_g
+ *            (kept on the owned cells and two layers of ghosts, faceDensityRegion)
  *   rhoFace[d], weightFace[d]  inertia and weight densities of the control volume of each
  *            low face along d (FaceDensity.hpp)
  * and the embedded tank walls (FAVOR, computed once):

@@ -82,7 +82,7 @@ void StencilOperator::createGhostScatter() {
     for (int side : {0, 1}) {
       const int plane = side == 0 ? owned_.start[ud] - 1 : owned_.start[ud] + owned_.size[ud];
       if (plane < 0 || plane >= n[ud]) continue;
-      ghostPlane_[static_cast<std::size_t>(2 * d + side)] =
+      ghostPlane_[2 * ud + static_cast<std::size_t>(side)] =
           static_cast<std::ptrdiff_t>(localIndices.size());
       IndexBox box = owned_;
       box.start[ud] = plane;

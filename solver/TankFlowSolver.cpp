@@ -216,7 +216,9 @@ TankFlowSolver::~TankFlowSolver() = default;
 
 void TankFlowSolver::updateProperties() {
   FlowFields& f = *fields_;
-  forEachCell(domain_->ghosted(), [&](int i, int j, int k) {
+  // Where the predictor reads them (its edge viscosities: two cells beyond the owned ones),
+  // as the face densities.
+  forEachCell(faceDensityRegion(*domain_), [&](int i, int j, int k) {
     const double c = std::clamp(f.c(i, j, k), 0.0, 1.0);
     f.rho(i, j, k) = fluids_.density(c);
     f.mu(i, j, k) = fluids_.viscosity(c);
