@@ -15,10 +15,10 @@ namespace {
 /// Default iteration cap; a well-preconditioned CG needs tens of iterations, so hitting
 /// this means the solve failed.
 constexpr PetscInt maxIterations = 2000;
-/// Coarsest multigrid level: at least this many cells along every axis.
-constexpr int coarsestCells = 2;
-/// Deepest hierarchy tried.
-constexpr int maxLevels = 6;
+/// Coarsest multigrid level: at least this many cells along every axis; the deepest
+/// hierarchy tried (the halvings the ranks' shares are chosen to allow, TankDomain.hpp).
+constexpr int coarsestCells = coarsestHalvedCells;
+constexpr int maxLevels = maxHalvings + 1;
 /// Diagonal of the rows of non-fluid cells relative to the smallest fluid diagonal. The
 /// rows are decoupled (p = 0 there), but the Galerkin coarse operators sum them into the
 /// coarse cells that straddle a wall, where a diagonal of the fluid's scale (or larger:

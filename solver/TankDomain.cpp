@@ -1,12 +1,31 @@
 #include "TankDomain.hpp"
 
 #include <algorithm>
+#include <tuple>
 
 namespace slosh6 {
+
+namespace {
+
+/// Times every rank's share of n cells over p ranks (PETSc's split: n/p, one more for the
+/// first n % p) halves into even shares, the grid staying at least `coarsest` cells.
+int halvings(int n, int p, int coarsest) {
+  int count = 0;
+  for (int factor = 2; n / factor >= coarsest && n % factor == 0; factor *= 2) {
+    for (int r = 0; r < p; ++r) {
+      if ((n / p + (r < n % p ? 1 : 0)) % factor != 0) return count;
+    }
+    ++count;
+  }
+  return count;
+}
+
+}  // namespace
 
 std::array<int, 3> processGrid(const std::array<int, 3>& n, int ranks, int minShare,
                                int unsplitAxis) {
   std::array<int, 3> best{0, 0, 0};
+  int bestDepth = -1;
   bool bestWhole = false;
   long bestCut = 0;
   for (int px = 1; px <= ranks; ++px) {
@@ -15,14 +34,18 @@ std::array<int, 3> processGrid(const std::array<int, 3>& n, int ranks, int minSh
       const std::array<int, 3> p{px, py, ranks / (px * py)};
       bool fits = true;
       long cut = 0;
+      int depth = maxHalvings;
       for (std::size_t d = 0; d < 3; ++d) {
         fits = fits && n[d] / p[d] >= minShare;
         cut += static_cast<long>(p[d] - 1) * n[(d + 1) % 3] * n[(d + 2) % 3];
+        depth = std::min(depth, halvings(n[d], p[d], coarsestHalvedCells));
       }
       if (!fits) continue;
       const bool whole = unsplitAxis >= 0 && p[static_cast<std::size_t>(unsplitAxis)] == 1;
-      if (best[0] == 0 || (whole && !bestWhole) || (whole == bestWhole && cut < bestCut)) {
+      const auto rank = [](int dep, bool w, long c) { return std::tuple(-dep, !w, c); };
+      if (best[0] == 0 || rank(depth, whole, cut) < rank(bestDepth, bestWhole, bestCut)) {
         best = p;
+        bestDepth = depth;
         bestWhole = whole;
         bestCut = cut;
       }

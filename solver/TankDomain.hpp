@@ -13,14 +13,20 @@
  * are not exchanged; they are filled by the field's OuterFill rule.
  *
  * Process grid (processGrid): of the arrangements px py pz = ranks whose shares hold at
- * least the ghost width, the one with the smallest cut area (halo cells exchanged), among
- * those that leave the axis `unsplitAxis` whole if there are any. The tank's solver names
- * the axis nearest the free surface's normal: cut across the surface, each rank holds a
- * share of the interface, of the liquid and of the gas, and the interface work (PLIC
- * advection, height functions) splits with the cells; cut along it, one rank holds the
- * liquid and the other the gas, both compute the interface band along their common face,
- * and the rectangular tank's curvature phase took 5.3 ms per step on two ranks against
- * 7.7 on one at 64 x 32 x 64 (PETSc's own choice, 1 x 1 x 2 there).
+ * least the ghost width, the one whose shares halve most often (up to maxHalvings, into
+ * even shares: the pressure multigrid's levels keep each coarse cell's children on its
+ * rank, StencilOperator.hpp), then the one that leaves the axis `unsplitAxis` whole, then
+ * the smallest cut area (halo cells exchanged). The tank's solver names the axis nearest
+ * the free surface's normal: cut across the surface, each rank holds a share of the
+ * interface, of the liquid and of the gas, and the interface work (PLIC advection, height
+ * functions) splits with the cells; cut along it, one rank holds the liquid and the other
+ * the gas, both compute the interface band along their common face, and the rectangular
+ * tank's curvature phase took 5.3 ms per step on two ranks against 7.7 on one at
+ * 64 x 32 x 64 (PETSc's own choice, 1 x 1 x 2 there; 4.1 ms cut across). The depth comes
+ * first: the capsule at 88 x 88 x 128 cut across its axis (44-cell shares: 44, 22, 11)
+ * lost a multigrid level to the 1-rank grid's (88, 44, 22, 11), its coarsest LU grew from
+ * 11 x 11 x 16 to 22 x 22 x 32 cells, and its pressure phase took 416 ms per step on two
+ * ranks against 460 on one.
  */
 #include <mpi.h>
 
@@ -65,6 +71,11 @@ class TankDomain {
   DmHandle pressureDm_;
   IndexBox owned_, ghosted_;
 };
+
+/// Halvings of the grid that processGrid tries to keep on every rank's share (the pressure
+/// multigrid's levels: at most 6, down to 2 cells per axis; PressureSolver.cpp).
+inline constexpr int maxHalvings = 5;
+inline constexpr int coarsestHalvedCells = 2;
 
 /// Ranks along each axis for `ranks` ranks on a grid of n cells (see the header), or
 /// {0, 0, 0} when no arrangement gives every rank at least `minShare` cells per axis.

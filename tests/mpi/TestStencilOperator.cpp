@@ -169,6 +169,9 @@ TEST(ProcessGrid, CutsAcrossTheFreeSurface) {
   EXPECT_EQ(processGrid({64, 32, 64}, 2, 5, -1), (std::array<int, 3>{1, 1, 2}));
   // Four ranks on the capsule's 64 x 64 x 88: 2 x 2 cuts 2 x 64 x 88 against 3 x 64 x 88.
   EXPECT_EQ(processGrid({64, 64, 88}, 4, 5, 2), (std::array<int, 3>{2, 2, 1}));
+  // The capsule's 88 x 88 x 128 on two ranks: halves of 88 (44, 22, 11) lose a multigrid
+  // level to 88 (44, 22, 11 on one rank) where halves of 128 keep it, so z is cut.
+  EXPECT_EQ(processGrid({88, 88, 128}, 2, 5, 2), (std::array<int, 3>{1, 1, 2}));
   // The surface's axis is split when nothing else fits: 8 cells across x and y hold no
   // second share of 5.
   EXPECT_EQ(processGrid({8, 8, 64}, 2, 5, 2), (std::array<int, 3>{1, 1, 2}));
