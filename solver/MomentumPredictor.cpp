@@ -120,11 +120,10 @@ class FaceStencil {
   /// div(rho u) and div(rho u u_d) times h on the face-centred control volumes of the
   /// owned faces, into mass[F] and momentum[F]: each flux through a face between two
   /// control volumes is computed once (the high face of one is the low face of the next),
-  /// summed as out minus in axis by axis.
-  void transportDivergence(const IndexBox& owned, double* mass, double* momentum) const {
-    const std::size_t count = box_.count();
-    const std::unique_ptr<double[]> fluxMass = std::make_unique_for_overwrite<double[]>(count);
-    const std::unique_ptr<double[]> fluxMomentum = std::make_unique_for_overwrite<double[]>(count);
+  /// summed as out minus in axis by axis; fluxMass and fluxMomentum are scratch space on
+  /// the same indexing.
+  void transportDivergence(const IndexBox& owned, double* mass, double* momentum, double* fluxMass,
+                           double* fluxMomentum) const {
     for (int e = 0; e < 3; ++e) {
       const std::ptrdiff_t se = step(e);
       IndexBox faces = owned;  // the owned control volumes' high faces and the low ones below
@@ -255,6 +254,8 @@ void predictMomentum(const FlowFields& fields, const UniformGrid& grid, const In
   const std::size_t ghosted = fields.rho.field().box().count();
   const std::unique_ptr<double[]> divMass = std::make_unique_for_overwrite<double[]>(ghosted);
   const std::unique_ptr<double[]> divMomentum = std::make_unique_for_overwrite<double[]>(ghosted);
+  const std::unique_ptr<double[]> fluxMass = std::make_unique_for_overwrite<double[]>(ghosted);
+  const std::unique_ptr<double[]> fluxMomentum = std::make_unique_for_overwrite<double[]>(ghosted);
   if (in.wallLayers != nullptr) in.wallLayers->loads() = {};
   for (int d = 0; d < 3; ++d) {
     const auto ud = static_cast<std::size_t>(d);
@@ -262,7 +263,8 @@ void predictMomentum(const FlowFields& fields, const UniformGrid& grid, const In
                         edges, d);
     const Array3<const double> aperture = fields.aperture[ud].view();
     Array3<double> out = uStar[ud].view();
-    s.transportDivergence(owned, divMass.get(), divMomentum.get());
+    s.transportDivergence(owned, divMass.get(), divMomentum.get(), fluxMass.get(),
+                          fluxMomentum.get());
     forEachCell(owned, [&](int i, int j, int k) {
       if (!(aperture(i, j, k) > 0.0)) {
         out(i, j, k) = 0.0;

@@ -344,20 +344,15 @@ void PressureSolver::markCoupledFaces() {
   const IndexBox& o = domain_.owned();
   for (int d = 0; d < 3; ++d) {
     const auto ud = static_cast<std::size_t>(d);
-    IndexBox box = o;
-    ++box.size[ud];
+    const IndexBox box = levels_.back()->faceBox(d);
     const Array3<const double> a = apertures_[ud].view();
     coupled_[ud].reserve(box.count());
-    for (int k = box.start[2]; k < box.start[2] + box.size[2]; ++k) {
-      for (int j = box.start[1]; j < box.start[1] + box.size[1]; ++j) {
-        for (int i = box.start[0]; i < box.start[0] + box.size[0]; ++i) {
-          std::array<int, 3> low{i, j, k};
-          --low[ud];
-          coupled_[ud].push_back(a(i, j, k) > 0.0 && isFluid(i, j, k) &&
-                                 isFluid(low[0], low[1], low[2]));
-        }
-      }
-    }
+    forEachCell(box, [&](int i, int j, int k) {
+      std::array<int, 3> low{i, j, k};
+      --low[ud];
+      coupled_[ud].push_back(a(i, j, k) > 0.0 && isFluid(i, j, k) &&
+                             isFluid(low[0], low[1], low[2]));
+    });
   }
   fluidCell_.reserve(o.count());
   forEachCell(o, [&](int i, int j, int k) { fluidCell_.push_back(isFluid(i, j, k)); });
@@ -368,12 +363,10 @@ void PressureSolver::fillFineStencil(const std::array<GhostedField, 3>& beta) {
   const IndexBox& o = domain_.owned();
   for (int d = 0; d < 3; ++d) {
     const auto ud = static_cast<std::size_t>(d);
-    IndexBox box = o;
-    ++box.size[ud];
     const Array3<const double> b = beta[ud].view();
     std::vector<double>& face = fine.face(d);
     std::size_t f = 0;
-    forEachCell(box, [&](int i, int j, int k) {
+    forEachCell(fine.faceBox(d), [&](int i, int j, int k) {
       face[f] = coupled_[ud][f] != 0 ? b(i, j, k) : 0.0;
       ++f;
     });
@@ -381,6 +374,7 @@ void PressureSolver::fillFineStencil(const std::array<GhostedField, 3>& beta) {
   // Fluid rows: their open faces that couple to no fluid cell. Decoupled rows: a small
   // diagonal, scaled by the smallest fluid diagonal over all ranks, once it is known.
   std::vector<double>& excess = fine.excess();
+  const std::array<IndexBox, 3> faceBoxes{fine.faceBox(0), fine.faceBox(1), fine.faceBox(2)};
   double smallest = std::numeric_limits<double>::infinity();
   std::size_t c = 0;
   forEachCell(o, [&](int i, int j, int k) {
@@ -389,8 +383,7 @@ void PressureSolver::fillFineStencil(const std::array<GhostedField, 3>& beta) {
       smallest = std::min(smallest, fluidDiagonal(beta, i, j, k));
       for (int d = 0; d < 3; ++d) {
         const auto ud = static_cast<std::size_t>(d);
-        IndexBox box = o;
-        ++box.size[ud];
+        const IndexBox& box = faceBoxes[ud];
         const Array3<const double> b = beta[ud].view();
         const auto low = static_cast<std::size_t>(box.linearIndex(i, j, k));
         const auto high = low + static_cast<std::size_t>(box.stride(d));

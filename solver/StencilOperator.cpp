@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <numeric>
 
+#include "FlowFields.hpp"
+
 namespace slosh6 {
 namespace {
 
@@ -13,12 +15,6 @@ std::array<PetscInt, 3> totalCells(const std::array<std::vector<PetscInt>, 3>& o
     n[d] = std::accumulate(ownership[d].begin(), ownership[d].end(), PetscInt{0});
   }
   return n;
-}
-
-IndexBox faceBox(const IndexBox& owned, int d) {
-  IndexBox box = owned;
-  ++box.size[static_cast<std::size_t>(d)];
-  return box;
 }
 
 // MATSHELL callbacks: C entry points, so no exception may leave them.
@@ -63,7 +59,7 @@ StencilOperator::StencilOperator(MPI_Comm comm,
   owned_ = {{static_cast<int>(x), static_cast<int>(y), static_cast<int>(z)},
             {static_cast<int>(m), static_cast<int>(q), static_cast<int>(p)}};
   for (int d = 0; d < 3; ++d) {
-    face_[static_cast<std::size_t>(d)].assign(faceBox(owned_, d).count(), 0.0);
+    face_[static_cast<std::size_t>(d)].assign(faceBox(d).count(), 0.0);
   }
   excess_.assign(owned_.count(), 0.0);
   diagonal_.assign(owned_.count(), 0.0);
@@ -87,13 +83,9 @@ void StencilOperator::createGhostScatter() {
       IndexBox box = owned_;
       box.start[ud] = plane;
       box.size[ud] = 1;
-      for (int k = box.start[2]; k < box.start[2] + box.size[2]; ++k) {
-        for (int j = box.start[1]; j < box.start[1] + box.size[1]; ++j) {
-          for (int i = box.start[0]; i < box.start[0] + box.size[0]; ++i) {
-            localIndices.push_back(static_cast<PetscInt>(ghosted.linearIndex(i, j, k)));
-          }
-        }
-      }
+      forEachCell(box, [&](int i, int j, int k) {
+        localIndices.push_back(static_cast<PetscInt>(ghosted.linearIndex(i, j, k)));
+      });
     }
   }
   const auto count = static_cast<PetscInt>(localIndices.size());
@@ -112,32 +104,6 @@ void StencilOperator::createGhostScatter() {
       VecScatterCreate(layout.get(), from.get(), ghost_.get(), nullptr, ghostScatter_.out()));
 }
 
-void StencilOperator::updateSpans() {
-  const int m = owned_.size[0], n = owned_.size[1], p = owned_.size[2];
-  for (int k = 0; k < p; ++k) {
-    for (int j = 0; j < n; ++j) {
-      const auto r = static_cast<std::size_t>(k) * n + j;
-      int first = m, last = 0;
-      for (int i = 0; i < m; ++i) {
-        bool coupled = false;
-        for (int d = 0; d < 3 && !coupled; ++d) {
-          std::array<int, 3> c{owned_.start[0] + i, owned_.start[1] + j, owned_.start[2] + k};
-          const std::vector<double>& a = face_[static_cast<std::size_t>(d)];
-          const std::size_t low = faceIndex(d, c[0], c[1], c[2]);
-          coupled = a[low] != 0.0 ||
-                    a[low + static_cast<std::size_t>(faceBox(owned_, d).stride(d))] != 0.0;
-        }
-        if (coupled) {
-          first = std::min(first, i);
-          last = i + 1;
-        }
-      }
-      spanBegin_[r] = std::min(first, last);
-      spanEnd_[r] = last;
-    }
-  }
-}
-
 std::array<std::vector<PetscInt>, 3> StencilOperator::coarseOwnership(int minCells) const {
   std::array<std::vector<PetscInt>, 3> coarse;
   const std::array<PetscInt, 3> n = totalCells(ownership_);
@@ -152,69 +118,69 @@ std::array<std::vector<PetscInt>, 3> StencilOperator::coarseOwnership(int minCel
 }
 
 std::size_t StencilOperator::faceIndex(int d, int i, int j, int k) const {
-  return static_cast<std::size_t>(faceBox(owned_, d).linearIndex(i, j, k));
+  return static_cast<std::size_t>(faceBox(d).linearIndex(i, j, k));
+}
+
+StencilOperator::RowFaces StencilOperator::rowFaces(std::ptrdiff_t j, std::ptrdiff_t k) const {
+  const std::ptrdiff_t m = owned_.size[0], n = owned_.size[1];
+  return {face_[0].data() + (k * n + j) * (m + 1), face_[1].data() + (k * (n + 1) + j) * m,
+          face_[2].data() + (k * n + j) * m};
 }
 
 void StencilOperator::updateDiagonal() {
-  const IndexBox& o = owned_;
-  std::size_t c = 0;
-  for (int k = o.start[2]; k < o.start[2] + o.size[2]; ++k) {
-    for (int j = o.start[1]; j < o.start[1] + o.size[1]; ++j) {
-      for (int i = o.start[0]; i < o.start[0] + o.size[0]; ++i, ++c) {
-        double sum = 0.0;
-        for (int d = 0; d < 3; ++d) {
-          const std::vector<double>& a = face_[static_cast<std::size_t>(d)];
-          std::array<int, 3> high{i, j, k};
-          ++high[static_cast<std::size_t>(d)];
-          sum += a[faceIndex(d, i, j, k)];
-          sum += a[faceIndex(d, high[0], high[1], high[2])];
+  const std::ptrdiff_t m = owned_.size[0], n = owned_.size[1], p = owned_.size[2], up = m * n;
+  for (std::ptrdiff_t k = 0; k < p; ++k) {
+    for (std::ptrdiff_t j = 0; j < n; ++j) {
+      const std::ptrdiff_t r = k * n + j, row = r * m;
+      const RowFaces f = rowFaces(j, k);
+      std::ptrdiff_t first = m, last = 0;
+      for (std::ptrdiff_t i = 0; i < m; ++i) {
+        const double sum = f.x[i] + f.x[i + 1] + f.y[i] + f.y[i + m] + f.z[i] + f.z[i + up];
+        diagonal_[static_cast<std::size_t>(row + i)] =
+            excess_[static_cast<std::size_t>(row + i)] + sum;
+        const bool coupled = f.x[i] != 0.0 || f.x[i + 1] != 0.0 || f.y[i] != 0.0 ||
+                             f.y[i + m] != 0.0 || f.z[i] != 0.0 || f.z[i + up] != 0.0;
+        if (coupled) {
+          first = std::min(first, i);
+          last = i + 1;
         }
-        diagonal_[c] = excess_[c] + sum;
       }
+      spanBegin_[static_cast<std::size_t>(r)] = static_cast<int>(std::min(first, last));
+      spanEnd_[static_cast<std::size_t>(r)] = static_cast<int>(last);
     }
   }
-  updateSpans();
 }
 
 void StencilOperator::coarsen(const StencilOperator& fine, double correctionScale) {
   const double w = 1.0 / correctionScale;
   for (int d = 0; d < 3; ++d) {
     const auto ud = static_cast<std::size_t>(d);
-    const IndexBox box = faceBox(owned_, d);
+    const IndexBox box = faceBox(d);
     // The two axes across face direction d: the four fine faces of a coarse face.
     const int t1 = (d + 1) % 3, t2 = (d + 2) % 3;
     std::size_t f = 0;
-    for (int k = box.start[2]; k < box.start[2] + box.size[2]; ++k) {
-      for (int j = box.start[1]; j < box.start[1] + box.size[1]; ++j) {
-        for (int i = box.start[0]; i < box.start[0] + box.size[0]; ++i, ++f) {
-          double sum = 0.0;
-          for (int a = 0; a < 2; ++a) {
-            for (int b = 0; b < 2; ++b) {
-              std::array<int, 3> child{2 * i, 2 * j, 2 * k};
-              child[static_cast<std::size_t>(t1)] += a;
-              child[static_cast<std::size_t>(t2)] += b;
-              sum += fine.face_[ud][fine.faceIndex(d, child[0], child[1], child[2])];
-            }
-          }
-          face_[ud][f] = w * sum;
+    forEachCell(box, [&](int i, int j, int k) {
+      double sum = 0.0;
+      for (int a = 0; a < 2; ++a) {
+        for (int b = 0; b < 2; ++b) {
+          std::array<int, 3> child{2 * i, 2 * j, 2 * k};
+          child[static_cast<std::size_t>(t1)] += a;
+          child[static_cast<std::size_t>(t2)] += b;
+          sum += fine.face_[ud][fine.faceIndex(d, child[0], child[1], child[2])];
         }
       }
-    }
+      face_[ud][f++] = w * sum;
+    });
   }
-  const IndexBox& o = owned_;
   std::size_t c = 0;
-  for (int k = o.start[2]; k < o.start[2] + o.size[2]; ++k) {
-    for (int j = o.start[1]; j < o.start[1] + o.size[1]; ++j) {
-      for (int i = o.start[0]; i < o.start[0] + o.size[0]; ++i, ++c) {
-        double sum = 0.0;
-        for (int child = 0; child < 8; ++child) {
-          sum += fine.excess_[static_cast<std::size_t>(fine.owned_.linearIndex(
-              2 * i + (child & 1), 2 * j + ((child >> 1) & 1), 2 * k + (child >> 2)))];
-        }
-        excess_[c] = w * sum;
-      }
+  forEachCell(owned_, [&](int i, int j, int k) {
+    double sum = 0.0;
+    for (int child = 0; child < 8; ++child) {
+      sum += fine.excess_[static_cast<std::size_t>(fine.owned_.linearIndex(
+          2 * i + (child & 1), 2 * j + ((child >> 1) & 1), 2 * k + (child >> 2)))];
     }
-  }
+    excess_[c++] = w * sum;
+  });
   updateDiagonal();
 }
 
@@ -252,9 +218,8 @@ void StencilOperator::sweep(Vec x, Out&& out) const {
       const double* xb = k > 0 ? xc - m * n : (below ? below + j * m : zeros);
       const double* xt = k < p - 1 ? xc + m * n : (above ? above + j * m : zeros);
       const double xw = west ? west[r] : 0.0, xe = east ? east[r] : 0.0;
-      const double* fx = face_[0].data() + r * (m + 1);
-      const double* fy = face_[1].data() + (k * (n + 1) + j) * m;
-      const double* fz = face_[2].data() + row;
+      const RowFaces faces = rowFaces(j, k);
+      const double *fx = faces.x, *fy = faces.y, *fz = faces.z;
       const std::ptrdiff_t up = m * n;
       const auto cell = [&](std::ptrdiff_t i, double left, double right) {
         return dc[i] * xc[i] - fx[i] * left - fx[i + 1] * right - fy[i] * xs[i] -
@@ -308,41 +273,34 @@ MatHandle StencilOperator::assemble() const {
   MatHandle a;
   SLOSH6_PETSC(DMCreateMatrix(dm_.get(), a.out()));
   const std::array<PetscInt, 3> n = totalCells(ownership_);
-  const IndexBox& o = owned_;
   std::size_t c = 0;
-  for (int k = o.start[2]; k < o.start[2] + o.size[2]; ++k) {
-    for (int j = o.start[1]; j < o.start[1] + o.size[1]; ++j) {
-      for (int i = o.start[0]; i < o.start[0] + o.size[0]; ++i, ++c) {
-        MatStencil row{};
-        row.i = i;
-        row.j = j;
-        row.k = k;
-        std::array<MatStencil, 7> cols{};
-        std::array<PetscScalar, 7> values{};
-        std::size_t count = 0;
-        cols[count] = row;
-        values[count++] = diagonal_[c];
-        for (int d = 0; d < 3; ++d) {
-          for (int side : {0, 1}) {
-            std::array<int, 3> nb{i, j, k};
-            nb[static_cast<std::size_t>(d)] += side == 0 ? -1 : 1;
-            if (nb[static_cast<std::size_t>(d)] < 0 ||
-                nb[static_cast<std::size_t>(d)] >= n[static_cast<std::size_t>(d)]) {
-              continue;
-            }
-            std::array<int, 3> f{i, j, k};
-            f[static_cast<std::size_t>(d)] += side;
-            cols[count].i = nb[0];
-            cols[count].j = nb[1];
-            cols[count].k = nb[2];
-            values[count++] = -face_[static_cast<std::size_t>(d)][faceIndex(d, f[0], f[1], f[2])];
-          }
-        }
-        SLOSH6_PETSC(MatSetValuesStencil(a.get(), 1, &row, static_cast<PetscInt>(count),
-                                         cols.data(), values.data(), INSERT_VALUES));
+  forEachCell(owned_, [&](int i, int j, int k) {
+    MatStencil row{};
+    row.i = i;
+    row.j = j;
+    row.k = k;
+    std::array<MatStencil, 7> cols{};
+    std::array<PetscScalar, 7> values{};
+    std::size_t count = 0;
+    cols[count] = row;
+    values[count++] = diagonal_[c++];
+    for (int d = 0; d < 3; ++d) {
+      const auto ud = static_cast<std::size_t>(d);
+      for (int side : {0, 1}) {
+        std::array<int, 3> nb{i, j, k};
+        nb[ud] += side == 0 ? -1 : 1;
+        if (nb[ud] < 0 || nb[ud] >= n[ud]) continue;
+        std::array<int, 3> f{i, j, k};
+        f[ud] += side;
+        cols[count].i = nb[0];
+        cols[count].j = nb[1];
+        cols[count].k = nb[2];
+        values[count++] = -face_[ud][faceIndex(d, f[0], f[1], f[2])];
       }
     }
-  }
+    SLOSH6_PETSC(MatSetValuesStencil(a.get(), 1, &row, static_cast<PetscInt>(count), cols.data(),
+                                     values.data(), INSERT_VALUES));
+  });
   SLOSH6_PETSC(MatAssemblyBegin(a.get(), MAT_FINAL_ASSEMBLY));
   SLOSH6_PETSC(MatAssemblyEnd(a.get(), MAT_FINAL_ASSEMBLY));
   return a;
@@ -357,19 +315,15 @@ MatHandle StencilOperator::prolongationFrom(const StencilOperator& coarse) const
   PetscInt rowStart = 0, colStart = 0;
   SLOSH6_PETSC(MatGetOwnershipRange(prolongation.get(), &rowStart, nullptr));
   SLOSH6_PETSC(MatGetOwnershipRangeColumn(prolongation.get(), &colStart, nullptr));
-  const IndexBox& o = owned_;
   PetscInt row = rowStart;
-  for (int k = o.start[2]; k < o.start[2] + o.size[2]; ++k) {
-    for (int j = o.start[1]; j < o.start[1] + o.size[1]; ++j) {
-      for (int i = o.start[0]; i < o.start[0] + o.size[0]; ++i, ++row) {
-        // The parent is owned by this rank (coarseOwnership halves every share).
-        const PetscInt col =
-            colStart + static_cast<PetscInt>(coarse.owned_.linearIndex(i / 2, j / 2, k / 2));
-        const PetscScalar one = 1.0;
-        SLOSH6_PETSC(MatSetValues(prolongation.get(), 1, &row, 1, &col, &one, INSERT_VALUES));
-      }
-    }
-  }
+  forEachCell(owned_, [&](int i, int j, int k) {
+    // The parent is owned by this rank (coarseOwnership halves every share).
+    const PetscInt col =
+        colStart + static_cast<PetscInt>(coarse.owned_.linearIndex(i / 2, j / 2, k / 2));
+    const PetscScalar one = 1.0;
+    SLOSH6_PETSC(MatSetValues(prolongation.get(), 1, &row, 1, &col, &one, INSERT_VALUES));
+    ++row;
+  });
   SLOSH6_PETSC(MatAssemblyBegin(prolongation.get(), MAT_FINAL_ASSEMBLY));
   SLOSH6_PETSC(MatAssemblyEnd(prolongation.get(), MAT_FINAL_ASSEMBLY));
   return prolongation;

@@ -47,8 +47,15 @@ class StencilOperator {
   /// each owned cell and the high face of the last), i fastest.
   [[nodiscard]] const IndexBox& owned() const { return owned_; }
   [[nodiscard]] std::vector<double>& face(int d) { return face_[static_cast<std::size_t>(d)]; }
+  /// The box of face(d): the owned box grown by one face along d.
+  [[nodiscard]] IndexBox faceBox(int d) const {
+    IndexBox box = owned_;
+    ++box.size[static_cast<std::size_t>(d)];
+    return box;
+  }
   [[nodiscard]] std::vector<double>& excess() { return excess_; }
-  /// d_c from the faces and the excess (after the coefficients changed).
+  /// d_c from the faces and the excess, and each row's span of coupled cells (after the
+  /// coefficients changed).
   void updateDiagonal();
   /// This level's coefficients as the over-corrected Galerkin product of `fine`.
   void coarsen(const StencilOperator& fine, double correctionScale);
@@ -70,11 +77,15 @@ class StencilOperator {
   template <class Out>
   void sweep(Vec x, Out&& out) const;
   [[nodiscard]] std::size_t faceIndex(int d, int i, int j, int k) const;
+  /// The faces of row (j, k) (local indices): x faces i and i + 1 at x[i], x[i + 1]; y faces
+  /// at y[i], y[i + m]; z faces at z[i], z[i + m n].
+  struct RowFaces {
+    const double *x, *y, *z;
+  };
+  [[nodiscard]] RowFaces rowFaces(std::ptrdiff_t j, std::ptrdiff_t k) const;
   /// The scatter of x's values on the neighbouring ranks' cells across the owned box's
   /// faces into ghost_, plane by plane (ghostPlane_).
   void createGhostScatter();
-  /// Each row's [first, last) cells with a coupled face, from the coefficients.
-  void updateSpans();
 
   MPI_Comm comm_;
   std::array<std::vector<PetscInt>, 3> ownership_;
