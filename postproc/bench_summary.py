@@ -8,7 +8,11 @@ Each RUN_DIR holds summary.json (cost figures written by slosh6 tank) and tank.h
 directories named CASE-rN are repeats of CASE: the table gives the fastest of them (the
 most cell-steps per second per core; interference from other jobs only slows a run) with
 the range over all, and for a run on several ranks its parallel efficiency against the
-fastest 1-rank repeat of the same grid (CASE with -npN replaced by -np1). For
+fastest 1-rank repeat of the same grid (CASE with -npN replaced by -np1, or -np1-cpuC for
+1-rank runs bound to core C) and, where the 1-rank runs were bound to different cores,
+against the slowest core's fastest repeat: the cores of a virtual machine can differ in
+speed, a run on two of them goes at the slower one's, and the second figure is the
+efficiency of the decomposition itself (its communication and imbalance of work). For
 runs whose name starts with "box" the slosh period and decay rate are fitted to the liquid's
 centre of mass along x (tank_validation.case_slosh_box), the period compared with
 T = 2 pi / sqrt((pi g/L) tanh(pi h/L)), L = 1 m, h = 0.5 m, g = 9.81, and with the same
@@ -93,15 +97,19 @@ def fastest_repeats(rows):
         b.update(run=case, repeats=len(repeats), rate_min=min(rates), rate_max=max(rates))
         best[case] = b
     for case, b in best.items():
-        one = best.get(re.sub(r"-np\d+$", "-np1", case))
-        if b["ranks"] > 1 and one is not None:
-            b["efficiency"] = b["cell_steps_per_s_per_core"] / one["cell_steps_per_s_per_core"]
+        grid = re.sub(r"-np\d+$", "", case)
+        ones = [o["cell_steps_per_s_per_core"] for c, o in best.items()
+                if re.fullmatch(re.escape(grid) + r"-np1(-cpu\d+)?", c)]
+        if b["ranks"] > 1 and ones:
+            b["efficiency"] = b["cell_steps_per_s_per_core"] / max(ones)
+            if len(ones) > 1:
+                b["efficiency_slowest_core"] = b["cell_steps_per_s_per_core"] / min(ones)
     return list(best.values())
 
 
 def markdown(rows):
     head = ("| run | ranks | grid | steps | wall (s) | cell-steps/s/core | repeats: range | "
-            "efficiency | its/step | ms/step: "
+            "efficiency: fastest core, slowest core | its/step | ms/step: "
             "advection, curvature+tension, momentum, pressure, integrals, output | "
             "bytes/cell | period (s) | error | error, two fluids | error, two fluids and wall layers | "
             "decay (1/s) |")
@@ -117,6 +125,8 @@ def markdown(rows):
         spread = (f"{r['repeats']}: {r['rate_min']:,.0f} - {r['rate_max']:,.0f}"
                   if r.get("repeats", 1) > 1 else "1")
         efficiency = f"{100 * r['efficiency']:.0f} %" if "efficiency" in r else ""
+        if "efficiency_slowest_core" in r:
+            efficiency += f", {100 * r['efficiency_slowest_core']:.0f} %"
         lines.append(f"| {r['run']} | {r['ranks']} | {r['grid']} | {r['steps']} | {r['wall_s']:.1f} | "
                      f"{r['cell_steps_per_s_per_core']:,.0f} | {spread} | {efficiency} | "
                      f"{r['poisson_its_per_step']:.1f} | "

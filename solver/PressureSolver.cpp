@@ -36,6 +36,15 @@ constexpr double solidDiagonalFraction = 1e-6;
 /// 1.6: 6.5 / 5.7, 1.8: 6.4 / 5.8, 2.0: 6.5 / 5.9, 2.2: 6.7 / 6.0 (walls and the free
 /// surface, where the factor of 2 does not hold, favour a little less than 2).
 constexpr double defaultCorrectionScale = 1.8;
+/// Upper end of the Jacobi-scaled operators' spectrum on every level (Gershgorin: the rows
+/// are weakly diagonally dominant with a positive diagonal; setMultigridDefaults).
+constexpr double jacobiSpectrumBound = 2.0;
+/// Lower end of the interval the Chebyshev smoother damps (the modes below it are the
+/// coarse grid's). Measured with the bound above, set-up at every solve, iterations per
+/// step for the capsule at 32^3 / 64^3 / 96^3 cells of its box and the rectangular tank
+/// at 32 x 16 x 32 / 64 x 32 x 64: 0.15 (of 2): -, 6.9, -, -, -; 0.2: -, 6.0, -, -, -;
+/// 0.3: 4.4, 5.0, 5.6, 4.1, 4.3; 0.4: 4.3, 5.0, 5.8, 4.1, 4.3; 0.5: 4.8, 5.1, 6.3, 4.4, 4.9.
+constexpr double chebyshevLowerBound = 0.3;
 /// The `d` that PressureSolver::forEachEntry passes for a row's diagonal entry.
 constexpr int fluidDiagonalEntry = -1, solidDiagonalEntry = -2;
 
@@ -223,11 +232,17 @@ void PressureSolver::setMultigridDefaults() {
   defaultOption("-pressure_mg_levels_pc_type", "jacobi");
   defaultOption("-pressure_mg_levels_ksp_max_it", "2");
   readCorrectionScale();
-  // PETSc's eigenvalue estimate for the Chebyshev smoother (from a random vector, so it
-  // depends on the decomposition) can undershoot with cut cells enough to make the
-  // smoother, and CG's preconditioner, indefinite. A 20 % margin on the largest
-  // eigenvalue (PETSc's default is 10 %) keeps it positive.
-  defaultOption("-pressure_mg_levels_ksp_chebyshev_esteig", "0,0.1,0,1.2");
+  // The Chebyshev smoother's interval from a bound instead of an estimate. Every level's
+  // operator is symmetric with a positive diagonal at least the sum of its off-diagonal
+  // magnitudes (a coarse face is a sum of fine faces, a coarse diagonal the sum of its
+  // faces and of its children's excess, both divided by the same factor), so by
+  // Gershgorin's theorem the Jacobi-scaled operator's eigenvalues lie in [0, 2]. PETSc's
+  // estimate (ten Krylov steps from a random vector on every level, at every set-up)
+  // depended on the decomposition and cost four iterations' worth at each set-up.
+  defaultOption("-pressure_mg_levels_ksp_chebyshev_esteig", "0,0,0,0");
+  defaultOption(
+      "-pressure_mg_levels_ksp_chebyshev_eigenvalues",
+      (std::to_string(chebyshevLowerBound) + "," + std::to_string(jacobiSpectrumBound)).c_str());
   // The coarsest Galerkin operator is singular (pure Neumann on the fluid cells): LU with
   // its zero pivot shifted solves it up to the constant. (A pseudo-inverse by SVD does the
   // same but is dense: at the capsule's 11 x 11 x 16 coarsest level of 88 x 88 x 128
@@ -531,12 +546,9 @@ PressureSolveStats PressureSolver::solve(const std::array<GhostedField, 3>& beta
   stats.iterations = static_cast<int>(its);
   stats.residualNorm = residual;
   SLOSH6_PETSC(KSPGetTolerances(ksp_.get(), &stats.relativeTolerance, nullptr, nullptr, nullptr));
-  if (rebuildNext_) {
-    baselineIterations_ = stats.iterations;
-    rebuildNext_ = false;
-  } else if (stats.iterations > rebuildFactor_ * std::max(baselineIterations_, 1)) {
-    rebuildNext_ = true;
-  }
+  if (rebuildNext_) baselineIterations_ = stats.iterations;
+  rebuildNext_ =
+      rebuildFactor_ <= 1.0 || stats.iterations > rebuildFactor_ * std::max(baselineIterations_, 1);
   return stats;
 }
 

@@ -23,9 +23,14 @@
  * products itself, and so it is for any other preconditioner or, on grids that do not
  * coarsen, algebraic multigrid (GAMG). Every choice can be changed through PETSc options
  * with the prefix `pressure_` (e.g. -pressure_pc_type hypre, -pressure_pc_type gamg,
- * -pressure_mg_levels_ksp_type richardson). The preconditioner is set
- * up once and reused across steps while it still converges fast: it is rebuilt when the
- * iteration count exceeds `rebuildFactor` times the count right after the last set-up.
+ * -pressure_mg_levels_ksp_type richardson). The preconditioner can be
+ * reused across steps while it still converges fast: it is rebuilt when the iteration
+ * count exceeds `rebuildFactor` times the count right after the last set-up, and before
+ * every solve for a factor of 1, the default: the stencil multigrid's set-up (coarse
+ * stencils, the coarsest LU, no eigenvalue estimates) costs less than one iteration,
+ * while a preconditioner one step old costs one to ten more as the interface moves (the
+ * capsule at 88 x 88 x 128, first 20 steps: 8.5 iterations per step rebuilt when a solve
+ * took more than its set-up's, 5.6 rebuilt every step).
  * Initial guess: the linear extrapolation 2 p^n - p^{n-1} of the last two solutions (the
  * pressure varies smoothly from step to step): on the rectangular tank at 64 x 32 x 64
  * cells 10.4 iterations per step instead of 11.1 from p^n alone (V-cycles of Chebyshev-SOR).

@@ -12,21 +12,40 @@
 # SLOSH6_BENCH_CAPSULE choose the grids ("32 64", "96", "" for none).
 # SLOSH6_BENCH_REPEATS (default 2) runs each case that many times, the 1- and 2-rank runs
 # of a grid alternating; the table gives the fastest repeat of each case and the range of
-# all (other jobs on a shared machine only ever slow a run down).
+# all (other jobs on a shared machine only ever slow a run down). Every run is bound to
+# cores: a 2-rank run one rank per core; the 1-rank runs of a repeat go on all cores at
+# once, one bound to each (CASE-np1-cpuC): the cores of a virtual machine need not run at
+# the same speed, nor at a constant one, and a 2-rank run goes at its slower core's.
 set -euo pipefail
 source "$(dirname "$0")/../setup.sh"
 out=${1:-$SLOSH6_ROOT/out/bench}
 mkdir -p "$out"
 runs=()
 repeats=${SLOSH6_BENCH_REPEATS:-2}
+cores=$(nproc)
 run() {  # name ranks repeat deck overrides...
   local name=$1 ranks=$2 repeat=$3 deck=$4
   shift 4
-  local dir="$out/$name-np$ranks-r$repeat"
-  echo "== $name on $ranks rank(s), repeat $repeat" >&2
-  mpiexec -n "$ranks" --oversubscribe "$SLOSH6_BIN" tank "$SLOSH6_ROOT/input/tank/$deck" "$@" \
-    --output "$dir" 2>&1 | tail -2 >&2
-  runs+=("$dir")
+  local deck_path="$SLOSH6_ROOT/input/tank/$deck" dir
+  if [ "$ranks" = 1 ]; then
+    local pids=() core
+    for core in $(seq 0 $((cores - 1))); do
+      dir="$out/$name-np1-cpu$core-r$repeat"
+      echo "== $name on 1 rank bound to core $core, repeat $repeat" >&2
+      mpiexec -n 1 --oversubscribe --bind-to none taskset -c "$core" "$SLOSH6_BIN" tank \
+        "$deck_path" "$@" --output "$dir" > "$dir.log" 2>&1 &
+      pids+=("$!")
+      runs+=("$dir")
+    done
+    for pid in "${pids[@]}"; do wait "$pid"; done
+    for core in $(seq 0 $((cores - 1))); do tail -2 "$out/$name-np1-cpu$core-r$repeat.log" >&2; done
+  else
+    dir="$out/$name-np$ranks-r$repeat"
+    echo "== $name on $ranks ranks, one per core, repeat $repeat" >&2
+    mpiexec -n "$ranks" --oversubscribe --bind-to core "$SLOSH6_BIN" tank "$deck_path" "$@" \
+      --output "$dir" 2>&1 | tail -2 >&2
+    runs+=("$dir")
+  fi
 }
 read -r -a sizes_box <<< "${SLOSH6_BENCH_BOX-32 64}"
 read -r -a sizes_capsule <<< "${SLOSH6_BENCH_CAPSULE-32 64 96}"

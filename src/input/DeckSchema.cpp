@@ -122,9 +122,10 @@ std::vector<Field> cfdFields() {
       withDefault("preconditioner_rebuild",
                   Spec::real("1",
                              "Set the pressure preconditioner up again when a solve takes "
-                             "more than this times the iterations after its last set-up.")
-                      .above(1.0),
-                  "1.5"),
+                             "more than this times the iterations after its last set-up; "
+                             "1: before every solve.")
+                      .atLeast(1.0),
+                  "1"),
       withDefault("contact_angle",
                   Spec::real("deg",
                              "Static contact angle of the liquid at the walls, measured "

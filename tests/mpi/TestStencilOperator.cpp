@@ -3,7 +3,12 @@
 // count; and the process grid's choice of cuts.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
+#include <memory>
+#include <utility>
+#include <vector>
 
 #include "StencilOperator.hpp"
 #include "TankDomain.hpp"
@@ -143,6 +148,60 @@ TEST(StencilOperator, CoarseLevelIsOverCorrectedGalerkinProduct) {
   const MatHandle coarseMatrix = coarse.assemble();
   // Sums of 4 faces and 8 excesses in another order than PETSc's: round-off.
   EXPECT_LE(relativeDifference(coarseMatrix.get(), galerkin.get()), roundOff);
+}
+
+/// The largest amount by which a row's off-diagonal magnitudes exceed its diagonal, relative
+/// to the diagonal (negative: every row weakly diagonally dominant), and the smallest diagonal.
+std::pair<double, double> worstDominance(Mat a) {
+  PetscInt first = 0, last = 0;
+  SLOSH6_PETSC(MatGetOwnershipRange(a, &first, &last));
+  double worst = -1.0, smallestDiagonal = 1e300;
+  for (PetscInt row = first; row < last; ++row) {
+    PetscInt count = 0;
+    const PetscInt* columns = nullptr;
+    const PetscScalar* values = nullptr;
+    SLOSH6_PETSC(MatGetRow(a, row, &count, &columns, &values));
+    double diagonal = 0.0, offDiagonal = 0.0;
+    for (PetscInt e = 0; e < count; ++e) {
+      if (columns[e] == row) {
+        diagonal = values[e];
+      } else {
+        offDiagonal += std::abs(values[e]);
+      }
+    }
+    SLOSH6_PETSC(MatRestoreRow(a, row, &count, &columns, &values));
+    smallestDiagonal = std::min(smallestDiagonal, diagonal);
+    if (diagonal > 0.0) worst = std::max(worst, (offDiagonal - diagonal) / diagonal);
+    if (diagonal == 0.0 && offDiagonal > 0.0) worst = 1.0;
+  }
+  MPI_Allreduce(MPI_IN_PLACE, &worst, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+  MPI_Allreduce(MPI_IN_PLACE, &smallestDiagonal, 1, MPI_DOUBLE, MPI_MIN, MPI_COMM_WORLD);
+  return {worst, smallestDiagonal};
+}
+
+// The pressure solver's Chebyshev smoother takes [0, 2] as the spectrum of every level's
+// Jacobi-scaled operator without estimating it (Gershgorin): every row of the fine and of
+// the coarse stencils must have a non-negative diagonal at least the sum of its
+// off-diagonal magnitudes. The coarse rows sum the same positive faces in another grouping,
+// so round-off (1e-15 of a diagonal) is all the excess may show.
+TEST(StencilOperator, EveryLevelIsDiagonallyDominant) {
+  const std::array<int, 3> n{8, 8, 16};
+  std::vector<std::unique_ptr<StencilOperator>> levels;
+  levels.push_back(std::make_unique<StencilOperator>(MPI_COMM_WORLD, worldOwnership(n)));
+  fillRandom(*levels.back(), n);
+  while (levels.size() < 3) {
+    const std::array<std::vector<PetscInt>, 3> coarser = levels.back()->coarseOwnership(2);
+    ASSERT_FALSE(coarser[0].empty());
+    auto coarse = std::make_unique<StencilOperator>(MPI_COMM_WORLD, coarser);
+    coarse->coarsen(*levels.back(), 1.8);
+    levels.push_back(std::move(coarse));
+  }
+  for (const auto& level : levels) {
+    const MatHandle matrix = level->assemble();
+    const auto [worst, smallestDiagonal] = worstDominance(matrix.get());
+    EXPECT_LE(worst, roundOff);
+    EXPECT_GE(smallestDiagonal, 0.0);
+  }
 }
 
 TEST(StencilOperator, CoarsensWhileSharesHalve) {
