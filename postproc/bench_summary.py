@@ -9,10 +9,11 @@ directories named CASE-rN are repeats of CASE: the table gives the fastest of th
 most cell-steps per second per core; interference from other jobs only slows a run) with
 the range over all, and for a run on several ranks its parallel efficiency against the
 fastest 1-rank repeat of the same grid (CASE with -npN replaced by -np1, or -np1-cpuC for
-1-rank runs bound to core C) and, where the 1-rank runs were bound to different cores,
-against the slowest core's fastest repeat: the cores of a virtual machine can differ in
-speed, a run on two of them goes at the slower one's, and the second figure is the
-efficiency of the decomposition itself (its communication and imbalance of work). For
+1-rank runs bound to core C) and, where a repeat ran its 1-rank runs on every core at once
+(CASE-np1-cpuC-rN for all C), against the slower run of such a set (the fastest set's):
+the cores of a virtual machine need not run at the same speed at the same time, a run on
+two of them goes at the slower one's, and the second figure is the efficiency of the
+decomposition itself (its communication and its imbalance of work). For
 runs whose name starts with "box" the slosh period and decay rate are fitted to the liquid's
 centre of mass along x (tank_validation.case_slosh_box), the period compared with
 T = 2 pi / sqrt((pi g/L) tanh(pi h/L)), L = 1 m, h = 0.5 m, g = 9.81, and with the same
@@ -84,6 +85,16 @@ def case_name(run_name):
     return re.sub(r"-r\d+$", "", run_name)
 
 
+def concurrent_one_rank_rates(rows, grid):
+    """The slowest rate of each repeat's 1-rank runs of a grid made on all cores at once."""
+    sets = {}
+    for r in rows:
+        m = re.fullmatch(re.escape(grid) + r"-np1-cpu\d+-r(\d+)", r["run"])
+        if m:
+            sets.setdefault(m.group(1), []).append(r["cell_steps_per_s_per_core"])
+    return [min(rates) for rates in sets.values() if len(rates) > 1]
+
+
 def fastest_repeats(rows):
     """One row per case, the fastest repeat's, with the range over the repeats and the
     parallel efficiency of multi-rank cases against the same grid's 1-rank case."""
@@ -102,14 +113,16 @@ def fastest_repeats(rows):
                 if re.fullmatch(re.escape(grid) + r"-np1(-cpu\d+)?", c)]
         if b["ranks"] > 1 and ones:
             b["efficiency"] = b["cell_steps_per_s_per_core"] / max(ones)
-            if len(ones) > 1:
-                b["efficiency_slowest_core"] = b["cell_steps_per_s_per_core"] / min(ones)
+            concurrent = concurrent_one_rank_rates(rows, grid)
+            if concurrent:
+                b["efficiency_concurrent"] = b["cell_steps_per_s_per_core"] / max(concurrent)
     return list(best.values())
 
 
 def markdown(rows):
     head = ("| run | ranks | grid | steps | wall (s) | cell-steps/s/core | repeats: range | "
-            "efficiency: fastest core, slowest core | its/step | ms/step: "
+            "efficiency: against the fastest 1-rank run, the slower of 1-rank runs at once | "
+            "its/step | ms/step: "
             "advection, curvature+tension, momentum, pressure, integrals, output | "
             "bytes/cell | period (s) | error | error, two fluids | error, two fluids and wall layers | "
             "decay (1/s) |")
@@ -125,8 +138,8 @@ def markdown(rows):
         spread = (f"{r['repeats']}: {r['rate_min']:,.0f} - {r['rate_max']:,.0f}"
                   if r.get("repeats", 1) > 1 else "1")
         efficiency = f"{100 * r['efficiency']:.0f} %" if "efficiency" in r else ""
-        if "efficiency_slowest_core" in r:
-            efficiency += f", {100 * r['efficiency_slowest_core']:.0f} %"
+        if "efficiency_concurrent" in r:
+            efficiency += f", {100 * r['efficiency_concurrent']:.0f} %"
         lines.append(f"| {r['run']} | {r['ranks']} | {r['grid']} | {r['steps']} | {r['wall_s']:.1f} | "
                      f"{r['cell_steps_per_s_per_core']:,.0f} | {spread} | {efficiency} | "
                      f"{r['poisson_its_per_step']:.1f} | "
