@@ -69,6 +69,7 @@ def row(run):
          "cells": s["cells"], "steps": s["steps"], "wall_s": s["wall_seconds"],
          "cell_steps_per_s_per_core": s["cell_steps_per_second_per_core"],
          "poisson_its_per_step": s["poisson_iterations_per_step"],
+         "poisson_contraction": s.get("poisson_contraction_per_iteration"),
          "ms_per_step": {k: 1e3 * v for k, v in s["seconds_per_step"].items()},
          "peak_bytes_per_cell": s["peak_bytes_per_cell"]}
     if Path(run).name.startswith("box"):
@@ -122,7 +123,7 @@ def fastest_repeats(rows):
 def markdown(rows):
     head = ("| run | ranks | grid | steps | wall (s) | cell-steps/s/core | repeats: range | "
             "efficiency: against the fastest 1-rank run, the slower of 1-rank runs at once | "
-            "its/step | ms/step: "
+            "its/step (residual factor per iteration) | ms/step: "
             "advection, curvature+tension, momentum, pressure, integrals, output | "
             "bytes/cell | period (s) | error | error, two fluids | error, two fluids and wall layers | "
             "decay (1/s) |")
@@ -138,11 +139,13 @@ def markdown(rows):
         spread = (f"{r['repeats']}: {r['rate_min']:,.0f} - {r['rate_max']:,.0f}"
                   if r.get("repeats", 1) > 1 else "1")
         efficiency = f"{100 * r['efficiency']:.0f} %" if "efficiency" in r else ""
+        contraction = (f" ({r['poisson_contraction']:.3f})"
+                       if r.get("poisson_contraction") is not None else "")
         if "efficiency_concurrent" in r:
             efficiency += f", {100 * r['efficiency_concurrent']:.0f} %"
         lines.append(f"| {r['run']} | {r['ranks']} | {r['grid']} | {r['steps']} | {r['wall_s']:.1f} | "
                      f"{r['cell_steps_per_s_per_core']:,.0f} | {spread} | {efficiency} | "
-                     f"{r['poisson_its_per_step']:.1f} | "
+                     f"{r['poisson_its_per_step']:.2f}{contraction} | "
                      f"{split} | {r['peak_bytes_per_cell']:.0f} | {slosh} |")
     if any("period" in r for r in rows):
         lines.append("")

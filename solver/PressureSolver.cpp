@@ -154,6 +154,9 @@ PressureSolver::PressureSolver(const TankDomain& domain, const GhostedField& ope
     SLOSH6_PETSC(KSPSetDMActive(ksp_.get(), PETSC_FALSE));
   }
   SLOSH6_PETSC(KSPSetInitialGuessNonzero(ksp_.get(), PETSC_TRUE));
+  residualHistory_.assign(static_cast<std::size_t>(maxIterations) + 1, 0.0);
+  SLOSH6_PETSC(KSPSetResidualHistory(ksp_.get(), residualHistory_.data(),
+                                     static_cast<PetscInt>(residualHistory_.size()), PETSC_TRUE));
   SLOSH6_PETSC(KSPSetFromOptions(ksp_.get()));
 }
 
@@ -545,6 +548,10 @@ PressureSolveStats PressureSolver::solve(const std::array<GhostedField, 3>& beta
   p.updateGhosts();
   stats.iterations = static_cast<int>(its);
   stats.residualNorm = residual;
+  const PetscReal* history = nullptr;
+  PetscInt recorded = 0;
+  SLOSH6_PETSC(KSPGetResidualHistory(ksp_.get(), &history, &recorded));
+  stats.initialResidualNorm = recorded > 0 ? history[0] : residual;
   SLOSH6_PETSC(KSPGetTolerances(ksp_.get(), &stats.relativeTolerance, nullptr, nullptr, nullptr));
   if (rebuildNext_) baselineIterations_ = stats.iterations;
   rebuildNext_ =

@@ -50,6 +50,7 @@ struct PressureSolveStats {
   int iterations = 0;
   double relativeTolerance = 0.0;
   double residualNorm = 0.0;
+  double initialResidualNorm = 0.0;  ///< ||b - A x0|| of the initial guess
   bool preconditionerRebuilt = false;
 };
 
@@ -123,6 +124,7 @@ class PressureSolver {
   /// divisor of each Galerkin coarse operator (-pressure_mg_correction_scale)
   PetscReal correctionScale_ = 1.0;
   int baselineIterations_ = -1;
+  std::vector<PetscReal> residualHistory_;  ///< CG's residual norms, the initial one first
   bool rebuildNext_ = true;
 };
 

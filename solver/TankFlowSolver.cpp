@@ -261,6 +261,10 @@ void TankFlowSolver::step(const TankKinematics& middle, double dt) {
   stats_.lastDt = dt;
   stats_.lastIterations = p.solve.iterations;
   stats_.poissonIterations += p.solve.iterations;
+  if (p.solve.iterations > 0 && p.solve.residualNorm > 0.0 && p.solve.initialResidualNorm > 0.0) {
+    stats_.poissonLog10Reduction += std::log10(p.solve.residualNorm / p.solve.initialResidualNorm);
+    stats_.poissonReducingIterations += p.solve.iterations;
+  }
   stats_.preconditionerSetups += p.solve.preconditionerRebuilt ? 1 : 0;
   stats_.pressureTolerance = p.solve.relativeTolerance;
   MPI_Allreduce(&p.maxDivergence, &stats_.maxDivergence, 1, MPI_DOUBLE, MPI_MAX, domain_->comm());

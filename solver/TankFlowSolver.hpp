@@ -49,6 +49,10 @@ struct CfdSettings {
 struct SolverStatistics {
   long steps = 0;
   long poissonIterations = 0;
+  /// Sum of log10(final / initial residual) over the solves that iterated, and their
+  /// iterations: the mean contraction per iteration is 10^(reduction / iterations).
+  double poissonLog10Reduction = 0.0;
+  long poissonReducingIterations = 0;
   long preconditionerSetups = 0;
   int lastIterations = 0;
   double lastDt = 0.0;

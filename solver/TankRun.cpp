@@ -192,6 +192,7 @@ void writeSummary(const std::string& path, const TankRunDeck& deck, const TankFl
       << ",\n  \"simulated_time\": " << s.endTime << ",\n  \"wall_seconds\": " << s.wallSeconds
       << ",\n  \"cell_steps_per_second_per_core\": " << s.cellStepsPerSecondPerCore
       << ",\n  \"poisson_iterations_per_step\": " << s.meanPoissonIterations
+      << ",\n  \"poisson_contraction_per_iteration\": " << s.poissonContraction
       << ",\n  \"pressure_tolerance\": " << st.pressureTolerance
       << ",\n  \"preconditioner_setups\": " << st.preconditionerSetups
       << ",\n  \"seconds_per_step\": {\"advection\": " << st.secondsAdvection * perStep
@@ -305,6 +306,11 @@ TankRunSummary runTank(const TankRunDeck& deck, MPI_Comm comm, const TankRunOpti
   summary.meanPoissonIterations =
       st.steps > 0 ? static_cast<double>(st.poissonIterations) / static_cast<double>(st.steps)
                    : 0.0;
+  summary.poissonContraction =
+      st.poissonReducingIterations > 0
+          ? std::pow(10.0,
+                     st.poissonLog10Reduction / static_cast<double>(st.poissonReducingIterations))
+          : 0.0;
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   const double localBytes = static_cast<double>(usage.ru_maxrss) * 1024.0;  // Linux: KiB

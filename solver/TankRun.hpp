@@ -48,6 +48,11 @@ struct TankRunSummary {
   double wallSeconds = 0.0;
   double cellStepsPerSecondPerCore = 0.0;
   double meanPoissonIterations = 0.0;
+  /// Mean factor by which a pressure iteration reduced the residual (geometric mean over
+  /// all iterations; 0 when no solve iterated). Independent of the grid for a multigrid
+  /// that converges independently of it, unlike the iteration count, which also follows
+  /// how close the initial guess came.
+  double poissonContraction = 0.0;
   SolverStatistics statistics;    ///< rank 0's counters and phase timings
   double outputSeconds = 0.0;     ///< history and field output
   double peakBytesPerCell = 0.0;  ///< peak resident memory of all ranks over the cells

@@ -157,7 +157,8 @@ int tank(const Arguments& a) {
     std::cerr << "done: " << s.steps << " fluid steps to t = " << s.endTime << " s in "
               << s.wallSeconds << " s wall; " << s.cellStepsPerSecondPerCore
               << " cell-steps/s/core; " << s.meanPoissonIterations
-              << " pressure iterations per step; history: " << a.output << "/tank.h5\n";
+              << " pressure iterations per step (residual x " << s.poissonContraction
+              << " per iteration); history: " << a.output << "/tank.h5\n";
     const SolverStatistics& st = s.statistics;
     const double perStep = 1e3 / static_cast<double>(std::max(s.steps, 1L));
     std::cerr << "ms per step: advection " << st.secondsAdvection * perStep << ", curvature "
