@@ -176,17 +176,17 @@ int sphereIterations(int n) {
   return s.iterations;
 }
 
-TEST(PressureSolver, IterationsGrowSlowlyWithTheGridInASolidShell) {
-  // An optimal multigrid's convergence factor does not depend on the grid; with the
-  // piecewise-constant transfers of the DMDA hierarchy it degrades slowly: the sphere at
-  // 16, 32 and 64 cells across (4 to 6 levels) takes 16, 20 and 23 iterations (1.44x for
-  // 64x the cells). With the solid rows as the identity (1 against 1/rho = 1e-3 in the
-  // liquid) the Galerkin coarse operators pinned the pressure at the walls and the same
-  // grids took 24, 33 and 50 (2.1x); the bound lies between the two.
-  constexpr double allowedGrowth = 1.6;
+TEST(PressureSolver, IterationsDoNotGrowWithTheGridInASolidShell) {
+  // An optimal multigrid's convergence factor does not depend on the grid: the sphere at
+  // 16, 32 and 64 cells across (4 to 6 levels) takes 9 iterations on each, the residual
+  // contracting by 0.139, 0.155 and 0.164 per iteration; one more iteration on the finest
+  // grid is the most such a drift can cost (0.164^9 / 0.139^9 = 4.4 < 1 / 0.164). With
+  // the Chebyshev interval from PETSc's eigenvalue estimates the same grids took 16, 20
+  // and 23 iterations, and with the solid rows as the identity (1 against 1/rho = 1e-3 in
+  // the liquid, pinning the Galerkin coarse operators at the walls) 24, 33 and 50.
   const int coarse = sphereIterations(16);
   const int fine = sphereIterations(64);
-  EXPECT_LE(fine, allowedGrowth * coarse);
+  EXPECT_LE(fine, coarse + 1);
 }
 
 }  // namespace
