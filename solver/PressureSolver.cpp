@@ -137,8 +137,14 @@ PressureSolver::PressureSolver(const TankDomain& domain, const GhostedField& ope
     multigrid_ = true;
     setupStencilMultigrid(pc);
   } else {
+    // Our PCMG on the DMDA hierarchy unless another preconditioner was asked for, which
+    // then gets the assembled matrix alone: the over-correction, the coarsest level's null
+    // space and the smoother's bounds belong to this multigrid's piecewise-constant
+    // Galerkin levels (on GAMG's smoothed-aggregation levels the over-correction took the
+    // contraction per iteration to 0.7; hypre crashed in the coarse solve's set-up).
     const int levels = multigridLevels(domain.grid().n);
-    multigrid_ = levels >= 3;
+    const std::string requested = requestedPcType();
+    multigrid_ = levels >= 3 && (requested.empty() || requested == PCMG);
     if (multigrid_) {
       setupGalerkinMultigrid(pc, levels);
     } else {
@@ -160,20 +166,27 @@ PressureSolver::PressureSolver(const TankDomain& domain, const GhostedField& ope
   SLOSH6_PETSC(KSPSetFromOptions(ksp_.get()));
 }
 
+std::string PressureSolver::requestedPcType() {
+  std::array<char, 64> pcType{};
+  PetscBool given = PETSC_FALSE;
+  SLOSH6_PETSC(PetscOptionsGetString(nullptr, "pressure_", "-pc_type", pcType.data(), pcType.size(),
+                                     &given));
+  return given ? std::string(pcType.data()) : std::string();
+}
+
 bool PressureSolver::stencilOperatorsWanted() const {
-  std::array<char, 64> operators{}, pcType{};
-  PetscBool givenOperators = PETSC_FALSE, givenPc = PETSC_FALSE;
+  std::array<char, 64> operators{};
+  PetscBool givenOperators = PETSC_FALSE;
   SLOSH6_PETSC(PetscOptionsGetString(nullptr, "pressure_", "-mg_operators", operators.data(),
                                      operators.size(), &givenOperators));
-  SLOSH6_PETSC(PetscOptionsGetString(nullptr, "pressure_", "-pc_type", pcType.data(), pcType.size(),
-                                     &givenPc));
   const std::string chosen = givenOperators ? operators.data() : "stencil";
   if (chosen != "stencil" && chosen != "galerkin") {
     throw PetscFailure("PETSc option -pressure_mg_operators must be stencil or galerkin, got '" +
                        chosen + "'");
   }
   // Another preconditioner than PCMG (GAMG, hypre, ...) needs the assembled matrix.
-  return chosen == "stencil" && (!givenPc || std::string(pcType.data()) == PCMG);
+  const std::string requested = requestedPcType();
+  return chosen == "stencil" && (requested.empty() || requested == PCMG);
 }
 
 void PressureSolver::setupGalerkinMultigrid(PC pc, int levels) {

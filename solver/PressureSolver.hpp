@@ -39,6 +39,7 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "StencilOperator.hpp"
@@ -86,6 +87,8 @@ class PressureSolver {
   bool buildStencilHierarchy();
   void markCoupledFaces();
   [[nodiscard]] bool stencilOperatorsWanted() const;
+  /// The -pressure_pc_type option, empty when not given.
+  [[nodiscard]] static std::string requestedPcType();
   void setupGalerkinMultigrid(PC pc, int levels);
   void setupStencilMultigrid(PC pc);
   void setMultigridDefaults();

@@ -189,5 +189,27 @@ TEST(PressureSolver, IterationsDoNotGrowWithTheGridInASolidShell) {
   EXPECT_LE(fine, coarse + 1);
 }
 
+/// sphereIterations(n) with -pressure_pc_type `type` (the option removed afterwards).
+int sphereIterationsWith(const char* type, int n) {
+  SLOSH6_PETSC(PetscOptionsSetValue(nullptr, "-pressure_pc_type", type));
+  const int iterations = sphereIterations(n);
+  SLOSH6_PETSC(PetscOptionsClearValue(nullptr, "-pressure_pc_type"));
+  return iterations;
+}
+
+TEST(PressureSolver, AlgebraicMultigridOnRequest) {
+  // Another preconditioner than PCMG gets the assembled matrix alone: none of the
+  // geometric multigrid's coarse-grid over-correction, coarsest null space or smoother
+  // bounds, which had taken GAMG from 6 to 27 iterations per step on the rectangular tank
+  // and crashed hypre. Measured on the sphere at 24 cells across: PCMG 8, GAMG 12 (11 on
+  // two ranks), BoomerAMG 5 iterations; GAMG with the over-corrected levels took 30, and
+  // the bound, twice PCMG's count, fails there.
+  const int geometric = sphereIterations(24);
+  EXPECT_LE(sphereIterationsWith(PCGAMG, 24), 2 * geometric);
+#if defined(PETSC_HAVE_HYPRE)
+  EXPECT_LE(sphereIterationsWith(PCHYPRE, 24), 2 * geometric);
+#endif
+}
+
 }  // namespace
 }  // namespace slosh6
