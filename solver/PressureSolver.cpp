@@ -143,8 +143,7 @@ PressureSolver::PressureSolver(const TankDomain& domain, const GhostedField& ope
     // Galerkin levels (on GAMG's smoothed-aggregation levels the over-correction took the
     // contraction per iteration to 0.7; hypre crashed in the coarse solve's set-up).
     const int levels = multigridLevels(domain.grid().n);
-    const std::string requested = requestedPcType();
-    multigrid_ = levels >= 3 && (requested.empty() || requested == PCMG);
+    multigrid_ = levels >= 3 && geometricMultigridRequested();
     if (multigrid_) {
       setupGalerkinMultigrid(pc, levels);
     } else {
@@ -166,12 +165,12 @@ PressureSolver::PressureSolver(const TankDomain& domain, const GhostedField& ope
   SLOSH6_PETSC(KSPSetFromOptions(ksp_.get()));
 }
 
-std::string PressureSolver::requestedPcType() {
+bool PressureSolver::geometricMultigridRequested() {
   std::array<char, 64> pcType{};
   PetscBool given = PETSC_FALSE;
   SLOSH6_PETSC(PetscOptionsGetString(nullptr, "pressure_", "-pc_type", pcType.data(), pcType.size(),
                                      &given));
-  return given ? std::string(pcType.data()) : std::string();
+  return !given || std::string(pcType.data()) == PCMG;
 }
 
 bool PressureSolver::stencilOperatorsWanted() const {
@@ -185,8 +184,7 @@ bool PressureSolver::stencilOperatorsWanted() const {
                        chosen + "'");
   }
   // Another preconditioner than PCMG (GAMG, hypre, ...) needs the assembled matrix.
-  const std::string requested = requestedPcType();
-  return chosen == "stencil" && (requested.empty() || requested == PCMG);
+  return chosen == "stencil" && geometricMultigridRequested();
 }
 
 void PressureSolver::setupGalerkinMultigrid(PC pc, int levels) {

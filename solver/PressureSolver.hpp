@@ -29,7 +29,7 @@
  * every solve for a factor of 1, the default: the stencil multigrid's set-up (coarse
  * stencils, the coarsest LU, no eigenvalue estimates) costs less than one iteration,
  * while a preconditioner one step old costs one to ten more as the interface moves (the
- * capsule at 88 x 88 x 128, first 20 steps: 8.5 iterations per step rebuilt when a solve
+ * capsule at 88 x 88 x 128, first 20 steps: 8.3 iterations per step rebuilt when a solve
  * took more than its set-up's, 5.6 rebuilt every step).
  * Initial guess: the linear extrapolation 2 p^n - p^{n-1} of the last two solutions (the
  * pressure varies smoothly from step to step): on the rectangular tank at 64 x 32 x 64
@@ -87,8 +87,8 @@ class PressureSolver {
   bool buildStencilHierarchy();
   void markCoupledFaces();
   [[nodiscard]] bool stencilOperatorsWanted() const;
-  /// The -pressure_pc_type option, empty when not given.
-  [[nodiscard]] static std::string requestedPcType();
+  /// -pressure_pc_type is mg or not given (this multigrid, not another preconditioner).
+  [[nodiscard]] static bool geometricMultigridRequested();
   void setupGalerkinMultigrid(PC pc, int levels);
   void setupStencilMultigrid(PC pc);
   void setMultigridDefaults();
