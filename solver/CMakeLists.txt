@@ -8,6 +8,7 @@ add_library(slosh6_solver STATIC
   StencilOperator.cpp
   PressureSolver.cpp
   StokesLayer.cpp
+  LevelSearch.cpp
 )
 target_include_directories(slosh6_solver PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(slosh6_solver PUBLIC slosh6_core PkgConfig::PETSC MPI::MPI_CXX hdf5::hdf5

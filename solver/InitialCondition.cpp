@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "EmbeddedGeometry.hpp"
+#include "LevelSearch.hpp"
 #include "core/Constants.hpp"
 
 namespace slosh6 {
@@ -70,6 +71,15 @@ double fill(FlowFields& f, const TankDomain& d, const TankShape& shape, const Re
   return total;
 }
 
+/// Coarse search: the bracket's width in cells at which the fine search takes over, and
+/// a cap on its halvings (a bracket of 2^40 cells would be a grid error).
+constexpr double coarseLevelTolerance = 1.0 / 64.0;
+constexpr int maxCoarseBisections = 60;
+/// Fine search: the level to 2^-10 of a cell (the remainder goes to correct()), and a
+/// cap on its fills (secant steps need 2 or 3; bisection of half a cell would need 10).
+constexpr double fineLevelTolerance = 1.0 / 1024.0;
+constexpr int maxFineFills = 20;
+
 /// Spread `excess` m^3 over the interface cells (0 < c < 1) by their open volume.
 void correct(FlowFields& f, const TankDomain& d, double excess) {
   const double cell = d.grid().cellVolume();
@@ -129,23 +139,25 @@ double initialiseLiquid(FlowFields& f, const TankDomain& d, const TankShape& sha
     lo -= k * rim * rim;
   }
   const double radius = std::max(shape.radius(), 0.5 * shape.boxSize().norm());
-  // Bisection on the level (the filled volume grows with it), first on coarse samples to
-  // a fraction of a cell; the volume correction below takes up what remains.
-  constexpr int iterations = 45;  // 2^-45 of the bracket
-  for (int it = 0; it < iterations; ++it) {
+  const double h = d.grid().h;
+  const auto fillAt = [&](double level, int subsamples) {
+    return fill(f, d, shape, region(s, level, radius), subsamples);
+  };
+  // Bisection on the level (the filled volume grows with it) on coarse samples, to a
+  // fraction of a cell; then secant steps on the fine samples from there.
+  for (int it = 0; it < maxCoarseBisections && hi - lo > coarseLevelTolerance * h; ++it) {
     const double mid = 0.5 * (lo + hi);
-    (fill(f, d, shape, region(s, mid, radius), bisectionSubsamples) < volume ? lo : hi) = mid;
+    (fillAt(mid, bisectionSubsamples) < volume ? lo : hi) = mid;
   }
-  // Then on the fine samples, within half a cell of the coarse level.
-  lo -= 0.5 * d.grid().h;
-  hi += 0.5 * d.grid().h;
-  constexpr int fineIterations = 10;  // 2^-10 of a cell
-  for (int it = 0; it < fineIterations; ++it) {
-    const double mid = 0.5 * (lo + hi);
-    (fill(f, d, shape, region(s, mid, radius), initialSubsamples) < volume ? lo : hi) = mid;
-  }
-  const double level = 0.5 * (lo + hi);
-  const double filled = fill(f, d, shape, region(s, level, radius), initialSubsamples);
+  const double coarse = 0.5 * (lo + hi);
+  // The rate at which the volume grows with the level: the free surface's area.
+  const double area = (fillAt(coarse + 0.5 * h, bisectionSubsamples) -
+                       fillAt(coarse - 0.5 * h, bisectionSubsamples)) /
+                      h;
+  const LevelFill fine = levelForVolume(
+      [&](double level) { return fillAt(level, initialSubsamples); }, volume, coarse, area,
+      {coarse - 0.5 * h, coarse + 0.5 * h}, fineLevelTolerance * h, maxFineFills);
+  const double level = fine.level, filled = fine.filled;  // f.c holds this fill
   if (filled <= 0.0) throw std::runtime_error("initial liquid: no cell holds liquid at this grid");
   correct(f, d, filled - volume);
   f.c.updateGhosts();

@@ -8,12 +8,14 @@
  *               specific force a (seed 2 Eqs. 1-3): { x : z <= z0 + Omega^2 r^2 / (2a) };
  *   drop        a liquid sphere { x : |x - x0| <= R } (static-drop benchmark, zero g);
  *   file        c, face velocities and pressure of a snapshot (TankFlowSolver reads it).
- * The level s (or z0) is found by bisection so that the liquid volume matches the target,
- * and the last sample-sized remainder is spread over the interface cells in proportion to
- * their open volume, so the discrete liquid volume equals the target to round-off.
- * Cells cut by the surface are sampled on a regular sub-grid (subsamples^3 points, each
- * counted when inside both the tank and the liquid region); a drop's fractions are those
- * of an embedded sphere (EmbeddedGeometry.hpp), accurate to ~1e-7.
+ * The level s (or z0) is found so that the liquid volume matches the target: bisection on
+ * coarse samples to 1/64 of a cell, then secant steps on the fine samples (the volume grows
+ * with the level at the rate of the free surface's area, nearly constant across a cell:
+ * two or three fine fills instead of a bisection's ten), and the last sample-sized remainder is
+ * spread over the interface cells in proportion to their open volume, so the discrete liquid volume
+ * equals the target to round-off. Cells cut by the surface are sampled on a regular sub-grid
+ * (subsamples^3 points, each counted when inside both the tank and the liquid region); a drop's
+ * fractions are those of an embedded sphere (EmbeddedGeometry.hpp), accurate to ~1e-7.
  */
 #include <string>
 

@@ -44,6 +44,7 @@ add_executable(slosh6_solver_tests
   solver/TestEmbeddedGeometry.cpp
   solver/TestFaceDensity.cpp
   solver/TestStokesLayer.cpp
+  solver/TestLevelSearch.cpp
 )
 target_link_libraries(slosh6_solver_tests PRIVATE slosh6_solver GTest::gtest slosh6_warnings)
 gtest_discover_tests(slosh6_solver_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
