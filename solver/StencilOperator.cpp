@@ -186,21 +186,8 @@ void StencilOperator::coarsen(const StencilOperator& fine, double correctionScal
 
 template <class Out>
 void StencilOperator::sweep(Vec x, Out&& out) const {
-  if (ghostScatter_) {
-    SLOSH6_PETSC(
-        VecScatterBegin(ghostScatter_.get(), x, ghost_.get(), INSERT_VALUES, SCATTER_FORWARD));
-    SLOSH6_PETSC(
-        VecScatterEnd(ghostScatter_.get(), x, ghost_.get(), INSERT_VALUES, SCATTER_FORWARD));
-  }
-  const VecReadArray own(x), across(ghost_.get());
+  const VecReadArray own(x);
   const std::ptrdiff_t m = owned_.size[0], n = owned_.size[1], p = owned_.size[2];
-  // The plane across face f, or nullptr beyond the grid's boundary.
-  const auto plane = [&](int f) -> const double* {
-    const std::ptrdiff_t at = ghostPlane_[static_cast<std::size_t>(f)];
-    return at < 0 ? nullptr : across.data() + at;
-  };
-  const double *west = plane(0), *east = plane(1), *south = plane(2), *north = plane(3),
-               *below = plane(4), *above = plane(5);
   const double* zeros = zeros_.data();
   for (std::ptrdiff_t k = 0; k < p; ++k) {
     for (std::ptrdiff_t j = 0; j < n; ++j) {
@@ -212,12 +199,11 @@ void StencilOperator::sweep(Vec x, Out&& out) const {
       for (std::ptrdiff_t i = 0; i < first; ++i) out(row + i, dc[i] * xc[i]);
       for (std::ptrdiff_t i = last; i < m; ++i) out(row + i, dc[i] * xc[i]);
       if (first >= last) continue;
-      // The four neighbouring rows: in x itself, across a face, or zeros at the boundary.
-      const double* xs = j > 0 ? xc - m : (south ? south + k * m : zeros);
-      const double* xn = j < n - 1 ? xc + m : (north ? north + k * m : zeros);
-      const double* xb = k > 0 ? xc - m * n : (below ? below + j * m : zeros);
-      const double* xt = k < p - 1 ? xc + m * n : (above ? above + j * m : zeros);
-      const double xw = west ? west[r] : 0.0, xe = east ? east[r] : 0.0;
+      // The four neighbouring rows: in x itself, or zeros beyond the owned box.
+      const double* xs = j > 0 ? xc - m : zeros;
+      const double* xn = j < n - 1 ? xc + m : zeros;
+      const double* xb = k > 0 ? xc - m * n : zeros;
+      const double* xt = k < p - 1 ? xc + m * n : zeros;
       const RowFaces faces = rowFaces(j, k);
       const double *fx = faces.x, *fy = faces.y, *fz = faces.z;
       const std::ptrdiff_t up = m * n;
@@ -225,20 +211,71 @@ void StencilOperator::sweep(Vec x, Out&& out) const {
         return dc[i] * xc[i] - fx[i] * left - fx[i + 1] * right - fy[i] * xs[i] -
                fy[i + m] * xn[i] - fz[i] * xb[i] - fz[i + up] * xt[i];
       };
-      if (first == 0) out(row, cell(0, xw, m > 1 ? xc[1] : xe));
+      if (first == 0) out(row, cell(0, 0.0, m > 1 ? xc[1] : 0.0));
       const std::ptrdiff_t end = std::min(last, m - 1);
       for (std::ptrdiff_t i = std::max<std::ptrdiff_t>(first, 1); i < end; ++i) {
         out(row + i, cell(i, xc[i - 1], xc[i + 1]));
       }
-      if (last == m && m > 1) out(row + m - 1, cell(m - 1, xc[m - 2], xe));
+      if (last == m && m > 1) out(row + m - 1, cell(m - 1, xc[m - 2], 0.0));
     }
   }
+}
+
+template <class Add>
+void StencilOperator::addAcrossRanks(Add&& add) const {
+  const VecReadArray across(ghost_.get());
+  const std::ptrdiff_t m = owned_.size[0], n = owned_.size[1], p = owned_.size[2], up = m * n;
+  // Face 2 d + side: the ghost plane's values times the coefficients of the owned box's
+  // faces there, subtracted from (A x) of the cells inside.
+  for (int f = 0; f < 6; ++f) {
+    const std::ptrdiff_t at = ghostPlane_[static_cast<std::size_t>(f)];
+    if (at < 0) continue;
+    const double* g = across.data() + at;
+    const bool high = f % 2 == 1;
+    if (f / 2 == 0) {  // x: one value per row (j, k)
+      for (std::ptrdiff_t r = 0; r < n * p; ++r) {
+        const RowFaces faces = rowFaces(r % n, r / n);
+        const std::ptrdiff_t i = high ? m - 1 : 0;
+        add(r * m + i, -faces.x[high ? m : 0] * g[r]);
+      }
+    } else if (f / 2 == 1) {  // y: plane (i, k) at j = 0 or n - 1
+      const std::ptrdiff_t j = high ? n - 1 : 0;
+      for (std::ptrdiff_t k = 0; k < p; ++k) {
+        const double* fy = rowFaces(j, k).y + (high ? m : 0);
+        const std::ptrdiff_t row = (k * n + j) * m;
+        for (std::ptrdiff_t i = 0; i < m; ++i) add(row + i, -fy[i] * g[k * m + i]);
+      }
+    } else {  // z: plane (i, j) at k = 0 or p - 1
+      const std::ptrdiff_t k = high ? p - 1 : 0;
+      for (std::ptrdiff_t j = 0; j < n; ++j) {
+        const double* fz = rowFaces(j, k).z + (high ? up : 0);
+        const std::ptrdiff_t row = (k * n + j) * m;
+        for (std::ptrdiff_t i = 0; i < m; ++i) add(row + i, -fz[i] * g[j * m + i]);
+      }
+    }
+  }
+}
+
+template <class Out, class Add>
+void StencilOperator::apply(Vec x, Out&& out, Add&& add) const {
+  // The neighbours' planes travel while the owned rows are swept with zeros in their
+  // place; their terms are added once they have arrived.
+  if (ghostScatter_) {
+    SLOSH6_PETSC(
+        VecScatterBegin(ghostScatter_.get(), x, ghost_.get(), INSERT_VALUES, SCATTER_FORWARD));
+  }
+  sweep(x, out);
+  if (!ghostScatter_) return;
+  SLOSH6_PETSC(VecScatterEnd(ghostScatter_.get(), x, ghost_.get(), INSERT_VALUES, SCATTER_FORWARD));
+  addAcrossRanks(add);
 }
 
 void StencilOperator::multiply(Vec x, Vec y) const {
   const VecWriteArray out(y);
   PetscScalar* yd = out.data();
-  sweep(x, [yd](std::ptrdiff_t c, double value) { yd[c] = value; });
+  apply(
+      x, [yd](std::ptrdiff_t c, double value) { yd[c] = value; },
+      [yd](std::ptrdiff_t c, double term) { yd[c] += term; });
 }
 
 void StencilOperator::residual(Vec b, Vec x, Vec r) const {
@@ -246,7 +283,9 @@ void StencilOperator::residual(Vec b, Vec x, Vec r) const {
   const VecWriteArray out(r);
   const PetscScalar* bd = right.data();
   PetscScalar* rd = out.data();
-  sweep(x, [bd, rd](std::ptrdiff_t c, double value) { rd[c] = bd[c] - value; });
+  apply(
+      x, [bd, rd](std::ptrdiff_t c, double value) { rd[c] = bd[c] - value; },
+      [rd](std::ptrdiff_t c, double term) { rd[c] -= term; });
 }
 
 void StencilOperator::diagonal(Vec d) const {

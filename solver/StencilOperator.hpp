@@ -10,8 +10,9 @@
  * of AIJ's 7 values, 7 column indices and a row pointer: about half the memory traffic of
  * the solve's dominant kernel. The product reads x where it lies, in the global vector; the
  * neighbours across the rank's faces come from a scatter of those planes alone (nothing
- * on one rank), and a row's cells outside its span of coupled cells (solid cells around a
- * curved tank) take the diagonal alone.
+ * on one rank), which travels while the owned cells are swept (the cross-rank terms added
+ * once it has arrived), and a row's cells outside its span of coupled cells (solid cells
+ * around a curved tank) take the diagonal alone.
  *
  * Coarse levels (piecewise-constant prolongation P, children 2I, 2I+1 along each axis)
  * come from the level above by the Galerkin product, which for this stencil is again a
@@ -73,9 +74,16 @@ class StencilOperator {
   void diagonal(Vec d) const;
 
  private:
-  /// Apply the stencil to x row by row (i fastest): out(c, (A x)_c) for each owned cell c.
+  /// Apply the stencil to x: out(c, (A x)_c) for each owned cell c, then add(c, t) for
+  /// the terms t of the cells across other ranks' faces.
+  template <class Out, class Add>
+  void apply(Vec x, Out&& out, Add&& add) const;
+  /// The stencil on the owned cells row by row (i fastest), zero across the owned box.
   template <class Out>
   void sweep(Vec x, Out&& out) const;
+  /// The terms of the ghost planes (ghost_ filled): add(c, -a_f x_ghost) per face f.
+  template <class Add>
+  void addAcrossRanks(Add&& add) const;
   [[nodiscard]] std::size_t faceIndex(int d, int i, int j, int k) const;
   /// The faces of row (j, k) (local indices): x faces i and i + 1 at x[i], x[i + 1]; y faces
   /// at y[i], y[i + m]; z faces at z[i], z[i + m n].

@@ -91,8 +91,8 @@ double relativeDifference(Mat a, Mat b) {
 // compiler's contraction into fused multiply-adds.
 constexpr double roundOff = 1e-13;
 
-TEST(StencilOperator, MatchesAssembledOperator) {
-  const std::array<int, 3> n{8, 6, 12};
+/// The product, residual and diagonal of the stencil on an n grid against its assembly.
+void expectMatchesAssembled(const std::array<int, 3>& n) {
   StencilOperator op(MPI_COMM_WORLD, worldOwnership(n));
   fillRandom(op, n);
   const MatHandle shell = op.createShell();
@@ -128,6 +128,16 @@ TEST(StencilOperator, MatchesAssembledOperator) {
   SLOSH6_PETSC(VecAXPY(y.get(), -1.0, reference.get()));
   SLOSH6_PETSC(VecNorm(y.get(), NORM_INFINITY, &error));
   EXPECT_EQ(error, 0.0);  // the same numbers copied
+}
+
+// On two ranks PETSc cuts the longest axis: each grid below puts the cut across another
+// axis, so that the terms across the ranks' faces are checked in x, y and z.
+TEST(StencilOperator, MatchesAssembledOperator) {
+  for (const std::array<int, 3>& n :
+       {std::array<int, 3>{12, 6, 8}, std::array<int, 3>{6, 12, 8}, std::array<int, 3>{8, 6, 12}}) {
+    SCOPED_TRACE(::testing::Message() << n[0] << " x " << n[1] << " x " << n[2] << " cells");
+    expectMatchesAssembled(n);
+  }
 }
 
 TEST(StencilOperator, CoarseLevelIsOverCorrectedGalerkinProduct) {
