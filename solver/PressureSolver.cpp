@@ -45,6 +45,14 @@ constexpr double jacobiSpectrumBound = 2.0;
 /// at 32 x 16 x 32 / 64 x 32 x 64: 0.15 (of 2): -, 6.9, -, -, -; 0.2: -, 6.0, -, -, -;
 /// 0.3: 4.4, 5.0, 5.6, 4.1, 4.3; 0.4: 4.3, 5.0, 5.8, 4.1, 4.3; 0.5: 4.8, 5.1, 6.3, 4.4, 4.9.
 constexpr double chebyshevLowerBound = 0.3;
+/// Preconditioner reuse when the deck gives none: the geometric multigrid's set-up costs
+/// less than an iteration, so before every solve; an algebraic multigrid's costs several
+/// solves, so until a solve takes 1.5 times the iterations after its set-up. Box at
+/// 32 x 16 x 32, first 0.3 s, one core, pressure phase per step at factors 1 / 1.5 / 2:
+/// GAMG 25.5 / 9.0 / 9.0 ms (6.8 and 7.2 iterations at 1.5 and 2), BoomerAMG 49.8 / 21.0 /
+/// 22.6 ms (5.5 and 8.4 iterations).
+constexpr double geometricRebuildFactor = 1.0;
+constexpr double algebraicRebuildFactor = 1.5;
 /// The `d` that PressureSolver::forEachEntry passes for a row's diagonal entry.
 constexpr int fluidDiagonalEntry = -1, solidDiagonalEntry = -2;
 
@@ -151,6 +159,9 @@ PressureSolver::PressureSolver(const TankDomain& domain, const GhostedField& ope
     }
   }
   if (multigrid_) setMultigridDefaults();
+  if (rebuildFactor_ == byPreconditioner) {
+    rebuildFactor_ = multigrid_ ? geometricRebuildFactor : algebraicRebuildFactor;
+  }
   SLOSH6_PETSC(
       KSPSetTolerances(ksp_.get(), relativeTolerance, PETSC_DEFAULT, PETSC_DEFAULT, maxIterations));
   SLOSH6_PETSC(KSPSetNormType(ksp_.get(), KSP_NORM_UNPRECONDITIONED));

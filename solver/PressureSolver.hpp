@@ -26,7 +26,8 @@
  * -pressure_mg_levels_ksp_type richardson). The preconditioner can be
  * reused across steps while it still converges fast: it is rebuilt when the iteration
  * count exceeds `rebuildFactor` times the count right after the last set-up, and before
- * every solve for a factor of 1, the default: the stencil multigrid's set-up (coarse
+ * every solve for a factor of 1, the geometric multigrid's default (another
+ * preconditioner's is 1.5, its set-up costing several solves): its set-up (coarse
  * stencils, the coarsest LU, no eigenvalue estimates) costs less than one iteration,
  * while a preconditioner one step old costs one to ten more as the interface moves (the
  * capsule at 88 x 88 x 128, first 20 steps: 8.3 iterations per step rebuilt when a solve
@@ -57,11 +58,16 @@ struct PressureSolveStats {
 
 class PressureSolver {
  public:
+  static constexpr double byPreconditioner = 0.0;
   /// rebuildFactor: set up the preconditioner anew when a solve takes more than this
-  /// many times the iterations of the first solve after the previous set-up.
+  /// many times the iterations of the first solve after the previous set-up (1: before
+  /// every solve; byPreconditioner: 1 for the geometric multigrid, 1.5 for another).
   PressureSolver(const TankDomain& domain, const GhostedField& openVolume,
                  const std::array<GhostedField, 3>& apertures, double relativeTolerance,
                  double rebuildFactor);
+
+  /// The reuse factor in force (the preconditioner's default where none was given).
+  [[nodiscard]] double rebuildFactor() const { return rebuildFactor_; }
 
   /// Solve for p (owned cells; ghosts updated) with face coefficients beta (ghosted face
   /// fields: beta[d](i,j,k) on the low face of cell (i,j,k) along d) and right side b.

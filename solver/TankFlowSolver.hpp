@@ -40,7 +40,8 @@ struct CfdSettings {
   double courant = 0.45;            ///< advective CFL per sweep (<= 1/2, Weymouth & Yue 2010)
   double maxTimeStep = 0.0;         ///< s; 0: no cap
   double pressureTolerance = 1e-7;  ///< relative residual of the pressure solve
-  double rebuildFactor = 1.0;       ///< preconditioner rebuilt beyond this x baseline iterations
+  double rebuildFactor = 0.0;       ///< preconditioner rebuilt beyond this x baseline iterations;
+                                    ///< 0: by preconditioner (PressureSolver::byPreconditioner)
   double contactAngle = 0.0;        ///< static contact angle at the walls, rad (0: fully wetting)
   bool wallLayers = true;           ///< wall shear from Stokes layers (WallLayers.hpp)
 };

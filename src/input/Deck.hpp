@@ -46,7 +46,7 @@ struct CfdDeck {
   double courant = 0.45;
   double maxTimeStep = 0.0;  ///< 0: none
   double pressureTolerance = 1e-7;
-  double rebuildFactor = 1.0;
+  double rebuildFactor = 0.0;              ///< 0: by preconditioner
   double contactAngle = 0.0;               ///< degrees, through the liquid
   std::string wallShear = "stokes_layer";  ///< stokes_layer | resolved
   std::string initial = "flat";            ///< flat | paraboloid

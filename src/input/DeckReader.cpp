@@ -284,7 +284,7 @@ class Reader {
     c.courant = m["courant"].as<double>();
     if (m["max_time_step"]) c.maxTimeStep = m["max_time_step"].as<double>();
     c.pressureTolerance = m["pressure_tolerance"].as<double>();
-    c.rebuildFactor = m["preconditioner_rebuild"].as<double>();
+    if (m["preconditioner_rebuild"]) c.rebuildFactor = m["preconditioner_rebuild"].as<double>();
     c.contactAngle = m["contact_angle"].as<double>();
     c.wallShear = m["wall_shear"].Scalar();
     const YAML::Node init = m["initial"];

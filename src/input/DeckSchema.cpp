@@ -119,13 +119,13 @@ std::vector<Field> cfdFields() {
       withDefault("pressure_tolerance",
                   Spec::real("1", "Relative residual of the pressure solve.").positive().below(1.0),
                   "1.0e-7"),
-      withDefault("preconditioner_rebuild",
-                  Spec::real("1",
-                             "Set the pressure preconditioner up again when a solve takes "
-                             "more than this times the iterations after its last set-up; "
-                             "1: before every solve.")
-                      .atLeast(1.0),
-                  "1"),
+      optional("preconditioner_rebuild",
+               Spec::real("1",
+                          "Set the pressure preconditioner up again when a solve takes more "
+                          "than this times the iterations after its last set-up; 1: before "
+                          "every solve. Not given: 1 for the geometric multigrid, 1.5 for "
+                          "another -pressure_pc_type.")
+                   .atLeast(1.0)),
       withDefault("contact_angle",
                   Spec::real("deg",
                              "Static contact angle of the liquid at the walls, measured "

@@ -135,7 +135,12 @@ TEST(PressureSolver, SolvesVariableCoefficientNeumannProblem) {
 /// (rho 1) above: the cut-cell tank's operator without the cut cells. Returns the
 /// iterations of CG to the default relative tolerance from a zero guess, with a smooth
 /// manufactured right side, and checks that the solution is zero in the solid cells.
-int sphereIterations(int n) {
+/// The preconditioner's reuse is the solver's choice for the preconditioner in use.
+struct SphereSolve {
+  int iterations = 0;
+  double rebuildFactor = 0.0;
+};
+SphereSolve sphereSolve(int n) {
   const TankDomain domain(MPI_COMM_WORLD, cube(n), 3);
   const UniformGrid& grid = domain.grid();
   const IndexBox& g = domain.ghosted();
@@ -163,7 +168,8 @@ int sphereIterations(int n) {
     }
   });
   constexpr double defaultTolerance = 1e-7;  // the deck's pressure_tolerance default
-  PressureSolver solver(domain, volume, apertures, defaultTolerance, 1.5);
+  PressureSolver solver(domain, volume, apertures, defaultTolerance,
+                        PressureSolver::byPreconditioner);
   forEachCell(domain.owned(), [&](int i, int j, int k) {
     b(i, j, k) = solver.isFluid(i, j, k) ? applyAt(beta, exact, i, j, k) : 0.0;
   });
@@ -173,7 +179,11 @@ int sphereIterations(int n) {
     if (!solver.isFluid(i, j, k)) solid = std::max(solid, std::abs(p(i, j, k)));
   });
   EXPECT_EQ(solid, 0.0) << "pressure left in the solid cells at n = " << n;
-  return s.iterations;
+  return {s.iterations, solver.rebuildFactor()};
+}
+
+int sphereIterations(int n) {
+  return sphereSolve(n).iterations;
 }
 
 TEST(PressureSolver, IterationsDoNotGrowWithTheGridInASolidShell) {
@@ -189,12 +199,12 @@ TEST(PressureSolver, IterationsDoNotGrowWithTheGridInASolidShell) {
   EXPECT_LE(fine, coarse + 1);
 }
 
-/// sphereIterations(n) with -pressure_pc_type `type` (the option removed afterwards).
-int sphereIterationsWith(const char* type, int n) {
+/// sphereSolve(n) with -pressure_pc_type `type` (the option removed afterwards).
+SphereSolve sphereSolveWith(const char* type, int n) {
   SLOSH6_PETSC(PetscOptionsSetValue(nullptr, "-pressure_pc_type", type));
-  const int iterations = sphereIterations(n);
+  const SphereSolve s = sphereSolve(n);
   SLOSH6_PETSC(PetscOptionsClearValue(nullptr, "-pressure_pc_type"));
-  return iterations;
+  return s;
 }
 
 TEST(PressureSolver, AlgebraicMultigridOnRequest) {
@@ -204,10 +214,18 @@ TEST(PressureSolver, AlgebraicMultigridOnRequest) {
   // and crashed hypre. Measured on the sphere at 24 cells across: PCMG 8, GAMG 12 (11 on
   // two ranks), BoomerAMG 5 iterations; GAMG with the over-corrected levels took 30, and
   // the bound, twice PCMG's count, fails there.
-  const int geometric = sphereIterations(24);
-  EXPECT_LE(sphereIterationsWith(PCGAMG, 24), 2 * geometric);
+  const SphereSolve geometric = sphereSolve(24);
+  const SphereSolve gamg = sphereSolveWith(PCGAMG, 24);
+  EXPECT_LE(gamg.iterations, 2 * geometric.iterations);
+  // Unless told otherwise, the geometric multigrid is set up before every solve (its
+  // set-up costs less than an iteration), an algebraic one reused until a solve takes 1.5
+  // times its set-up's iterations (its set-up costs several solves).
+  EXPECT_EQ(geometric.rebuildFactor, 1.0);
+  EXPECT_EQ(gamg.rebuildFactor, 1.5);
 #if defined(PETSC_HAVE_HYPRE)
-  EXPECT_LE(sphereIterationsWith(PCHYPRE, 24), 2 * geometric);
+  const SphereSolve hypre = sphereSolveWith(PCHYPRE, 24);
+  EXPECT_LE(hypre.iterations, 2 * geometric.iterations);
+  EXPECT_EQ(hypre.rebuildFactor, 1.5);
 #endif
 }
 
