@@ -26,8 +26,11 @@ add_library(slosh6_flow STATIC
   InitialCondition.cpp
   TankIntegrals.cpp
   TankFlowSolver.cpp
+  TankCheckpoint.cpp
   FieldOutput.cpp
+  TankHistory.cpp
   TankRun.cpp
   CfdFluidModel.cpp
 )
 target_link_libraries(slosh6_flow PUBLIC slosh6_solver PRIVATE slosh6_warnings)
+target_compile_definitions(slosh6_flow PRIVATE SLOSH6_VERSION="${PROJECT_VERSION}")

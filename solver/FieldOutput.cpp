@@ -22,8 +22,9 @@ const char* fieldNames[] = {"c", "p", "u_x", "u_y", "u_z", "solid", "kappa"};
 
 }  // namespace
 
-FieldOutput::FieldOutput(const TankDomain& domain, std::string directory)
-    : domain_(domain), directory_(std::move(directory)) {
+FieldOutput::FieldOutput(const TankDomain& domain, std::string directory,
+                         std::vector<double> earlierTimes)
+    : domain_(domain), directory_(std::move(directory)), times_(std::move(earlierTimes)) {
   if (domain_.rank() == 0) std::filesystem::create_directories(directory_ + "/fields");
   MPI_Barrier(domain_.comm());
   SLOSH6_PETSC(DMCreateGlobalVector(domain_.dm(), global_.out()));

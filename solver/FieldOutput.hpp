@@ -23,11 +23,15 @@ namespace slosh6 {
 
 class FieldOutput {
  public:
-  FieldOutput(const TankDomain& domain, std::string directory);
+  /// earlierTimes: snapshots already in the directory (a restarted run), kept in the XDMF
+  /// and numbered on from.
+  FieldOutput(const TankDomain& domain, std::string directory,
+              std::vector<double> earlierTimes = {});
 
   /// Write one snapshot at time t (collective on the tank's communicator).
   void write(const FlowFields& fields, double t);
   [[nodiscard]] std::size_t snapshots() const { return times_.size(); }
+  [[nodiscard]] const std::vector<double>& times() const { return times_; }
 
   /// Read c, the face velocities and p of a snapshot written on the same grid into
   /// `fields` (collective); returns the snapshot's time.

@@ -76,6 +76,11 @@ class PressureSolver {
 
   /// Forget the previous solutions (the next guess is the given p alone).
   void forgetHistory() { havePrevious_ = false; }
+  /// The solution before the last (the extrapolation's history; a pressure-DMDA global
+  /// vector), or null when there is none; and setting it (a checkpoint read back).
+  [[nodiscard]] Vec history() const { return havePrevious_ ? previous_.get() : nullptr; }
+  [[nodiscard]] Vec historyStorage() { return previous_.get(); }
+  void historyRestored() { havePrevious_ = true; }
 
   /// Mark a cell as part of the fluid for the operator (open volume and an open face).
   [[nodiscard]] bool isFluid(int i, int j, int k) const;

@@ -30,6 +30,8 @@ class Projection {
   /// The pressure history of the solver's initial guess no longer applies (a restored or
   /// re-initialised state).
   void forgetHistory() { solver_.forgetHistory(); }
+  [[nodiscard]] const PressureSolver& pressureSolver() const { return solver_; }
+  [[nodiscard]] PressureSolver& pressureSolver() { return solver_; }
 
  private:
   const TankDomain& domain_;

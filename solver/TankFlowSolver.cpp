@@ -238,7 +238,7 @@ void TankFlowSolver::step(const TankKinematics& middle, double dt) {
   double t0 = MPI_Wtime();
   // rho^n for the momentum transport; f.rho is rewritten from c^{n+1} below.
   std::swap(f.rhoFace, *densityBefore_);
-  vof_->advance(f, dt, stats_.steps);
+  vof_->advance(f, dt, totalSteps_);
   wetting_->fill(f.c);
   updateProperties();
   double t1 = MPI_Wtime();
@@ -258,6 +258,7 @@ void TankFlowSolver::step(const TankKinematics& middle, double dt) {
   const ProjectionResult p = projection_->project(f, *uStar_, dt);
   stats_.secondsPressure += MPI_Wtime() - t1;
   ++stats_.steps;
+  ++totalSteps_;
   stats_.lastDt = dt;
   stats_.lastIterations = p.solve.iterations;
   stats_.poissonIterations += p.solve.iterations;
@@ -311,7 +312,7 @@ void TankFlowSolver::integrate() {
 }
 
 std::vector<double> TankFlowSolver::save() const {
-  std::vector<double> out{time_};
+  std::vector<double> out{time_, static_cast<double>(totalSteps_)};
   const FlowFields& f = *fields_;
   const auto pack = [&](const GhostedField& g) {
     forEachCell(domain_->owned(), [&](int i, int j, int k) { out.push_back(g(i, j, k)); });
@@ -325,12 +326,13 @@ std::vector<double> TankFlowSolver::save() const {
 
 void TankFlowSolver::restore(std::span<const double> saved) {
   const std::size_t layers = wallLayers_ ? wallLayers_->stateSize() : 0;
-  if (saved.size() != 1 + 5 * domain_->owned().count() + layers) {
+  if (saved.size() != 2 + 5 * domain_->owned().count() + layers) {
     throw std::invalid_argument("TankFlowSolver::restore: saved state of another grid");
   }
   FlowFields& f = *fields_;
   std::size_t at = 0;
   time_ = saved[at++];
+  totalSteps_ = static_cast<long>(saved[at++]);
   const auto unpack = [&](GhostedField& g) {
     forEachCell(domain_->owned(), [&](int i, int j, int k) { g(i, j, k) = saved[at++]; });
     g.updateGhosts();

@@ -99,9 +99,20 @@ class TankFlowSolver {
   [[nodiscard]] double discreteTankVolume() const { return discreteVolume_; }
   [[nodiscard]] double stableTimeStep() const;
 
+  /// Steps since t = 0, across restores and restarts (the VOF sweeps' order alternates
+  /// with it); statistics().steps counts this solver's own.
+  [[nodiscard]] long totalSteps() const { return totalSteps_; }
+
   /// The owned part of c, u, p (and the time) for restoring later (implicit coupling).
   [[nodiscard]] std::vector<double> save() const;
   void restore(std::span<const double> saved);
+
+  /// Everything the next step depends on, written collectively to an HDF5 file, with the
+  /// times of the field snapshots written so far (TankCheckpoint.hpp).
+  void writeCheckpoint(const std::string& path, const std::vector<double>& snapshotTimes) const;
+  /// Read a checkpoint written on the same grid and rank count; returns its snapshot times.
+  /// Throws InputError naming the file and the mismatch otherwise (or if there is none).
+  std::vector<double> readCheckpoint(const std::string& path);
 
  private:
   void step(const TankKinematics& middle, double dt);
@@ -120,6 +131,7 @@ class TankFlowSolver {
   std::unique_ptr<WallWetting> wetting_;
   std::unique_ptr<WallLayers> wallLayers_;  ///< null: resolved wall shear
   double time_ = 0.0;
+  long totalSteps_ = 0;
   double discreteVolume_ = 0.0;
   TankIntegrals integrals_;
   SolverStatistics stats_;

@@ -11,14 +11,11 @@
 #include <sstream>
 
 #include "FieldOutput.hpp"
+#include "TankCheckpoint.hpp"
+#include "TankHistory.hpp"
 #include "core/Constants.hpp"
 #include "core/Errors.hpp"
-#include "output/HistoryWriter.hpp"
 #include "output/Progress.hpp"
-
-#ifndef SLOSH6_VERSION
-#define SLOSH6_VERSION "unknown"
-#endif
 
 namespace slosh6 {
 
@@ -116,69 +113,6 @@ std::array<double, 2> wallElevations(const TankFlowSolver& s) {
   return {total[0], total[2]};
 }
 
-/// The time history of a tank run (rank 0).
-class TankHistory {
- public:
-  TankHistory(const std::string& path, const TankRunDeck& deck, const TankFlowSolver& solver)
-      : w_(path, 2.0) {
-    w_.setRootAttribute("deck", deck.resolvedYaml);
-    w_.setRootAttribute("deck_file", deck.file);
-    w_.setRootAttribute("slosh6_version", SLOSH6_VERSION);
-    const UniformGrid& g = solver.grid();
-    std::ostringstream grid;
-    grid << g.n[0] << "x" << g.n[1] << "x" << g.n[2] << " cells of " << g.h << " m";
-    w_.setRootAttribute("grid", grid.str());
-    time_ = w_.addSeries("/tank/time", 0, "s");
-    force_ = w_.addSeries("/tank/force", 3, "N", "x,y,z");
-    moment_ = w_.addSeries("/tank/moment", 3, "N m", "x,y,z");
-    com_ = w_.addSeries("/tank/liquid_com", 3, "m", "x,y,z");
-    volume_ = w_.addSeries("/tank/liquid_volume", 0, "m^3");
-    mass_ = w_.addSeries("/tank/fluid_mass", 0, "kg");
-    momentum_ = w_.addSeries("/tank/fluid_momentum", 3, "N s", "x,y,z");
-    kinetic_ = w_.addSeries("/tank/kinetic_energy", 0, "J");
-    iterations_ = w_.addSeries("/tank/poisson_iterations", 0, "1");
-    dt_ = w_.addSeries("/tank/dt", 0, "s");
-    cfl_ = w_.addSeries("/tank/max_cfl", 0, "1");
-    divergence_ = w_.addSeries("/tank/max_divergence", 0, "1/s");
-    steps_ = w_.addSeries("/tank/steps", 0, "1");
-    f_ = w_.addSeries("/tank/specific_force", 3, "m/s^2", "x,y,z");
-    omega_ = w_.addSeries("/tank/omega", 3, "rad/s", "x,y,z");
-    elevation_ = w_.addSeries("/tank/wall_elevation", 2, "m", "x_min,x_max");
-  }
-
-  void row(const TankKinematics& k, const TankFlowSolver& s, double meanIterations,
-           const std::array<double, 2>& elevation) {
-    const TankIntegrals& q = s.integrals();
-    const SolverStatistics& st = s.statistics();
-    w_.set(time_, k.time);
-    vec(force_, q.loads.force);
-    vec(moment_, q.loads.moment);
-    vec(com_, q.liquidCom);
-    w_.set(volume_, q.liquidVolume);
-    w_.set(mass_, q.contents.mass);
-    vec(momentum_, q.contents.relativeMomentum);
-    w_.set(kinetic_, q.kineticEnergy);
-    w_.set(iterations_, meanIterations);
-    w_.set(dt_, st.lastDt);
-    w_.set(cfl_, st.maxCourant);
-    w_.set(divergence_, st.maxDivergence);
-    w_.set(steps_, static_cast<double>(st.steps));
-    vec(f_, k.specificForce);
-    vec(omega_, k.omega);
-    w_.set(elevation_, std::span<const double>(elevation.data(), 2));
-    w_.endRow();
-  }
-  void flush() { w_.flush(); }
-  HistoryWriter& writer() { return w_; }
-
- private:
-  void vec(std::size_t s, const Vec3& v) { w_.set(s, std::span<const double>(v.data(), 3)); }
-  HistoryWriter w_;
-  std::size_t time_ = 0, force_ = 0, moment_ = 0, com_ = 0, volume_ = 0, mass_ = 0, momentum_ = 0;
-  std::size_t kinetic_ = 0, iterations_ = 0, dt_ = 0, cfl_ = 0, divergence_ = 0, steps_ = 0, f_ = 0;
-  std::size_t omega_ = 0, elevation_ = 0;
-};
-
 void writeSummary(const std::string& path, const TankRunDeck& deck, const TankFlowSolver& solver,
                   const TankRunSummary& s, int ranks) {
   const SolverStatistics& st = s.statistics;
@@ -224,13 +158,28 @@ TankRunSummary runTank(const TankRunDeck& deck, MPI_Comm comm, const TankRunOpti
   int rank = 0, size = 1;
   MPI_Comm_rank(comm, &rank);
   MPI_Comm_size(comm, &size);
+  const std::string checkpoint = checkpointPath(options.outputDirectory);
+  // Before the solver is built: a checkpoint of another grid or rank count is bad input.
+  if (options.restart) {
+    checkCheckpoint(checkpoint, comm, solverGrid(deck.shape, cfdSettings(deck.cfd)));
+  }
   const TankKinematics start = tankMotion(deck.motion, 0.0);
   const FluidPair fluids{deck.liquid.density, deck.liquid.viscosity, deck.gas.density,
                          deck.gas.viscosity, deck.liquid.surfaceTension};
+  InitialSurface surface = initialSurface(deck.cfd, deck.shape, start.specificForce);
+  if (options.restart) {
+    surface.kind = InitialSurface::Kind::File;  // a checkpoint holds a snapshot's fields
+    surface.file = checkpoint;
+  }
   TankFlowSolver solver(comm, deck.shape, fluids, deck.liquidMass / deck.liquid.density,
-                        cfdSettings(deck.cfd),
-                        initialSurface(deck.cfd, deck.shape, start.specificForce), 0.0);
-  solver.initialisePressure(start);
+                        cfdSettings(deck.cfd), surface, 0.0);
+  std::vector<double> snapshotTimes;
+  if (options.restart) {
+    snapshotTimes = solver.readCheckpoint(checkpoint);
+  } else {
+    solver.initialisePressure(start);
+  }
+  const double startTime = solver.time();
   const UniformGrid& g = solver.grid();
   TankRunSummary summary;
   summary.cells = g.cellCount();
@@ -241,25 +190,51 @@ TankRunSummary runTank(const TankRunDeck& deck, MPI_Comm comm, const TankRunOpti
         << solver.domain().ranksPerAxis()[0] << "x" << solver.domain().ranksPerAxis()[1] << "x"
         << solver.domain().ranksPerAxis()[2] << "); tank volume " << solver.discreteTankVolume()
         << " m^3 on the grid (" << deck.shape.volume() << " exact)\n";
+    if (options.restart) {
+      log << "restart from " << checkpoint << " at t = " << startTime << " s (step "
+          << solver.totalSteps() << ")\n";
+    }
   }
+  const std::string historyPath = options.outputDirectory + "/tank.h5";
+  const TankKinematics first = tankMotion(deck.motion, startTime);
   std::unique_ptr<TankHistory> history;
   const std::array<double, 2> startElevation = wallElevations(solver);  // collective
   if (rank == 0) {
-    history = std::make_unique<TankHistory>(options.outputDirectory + "/tank.h5", deck, solver);
-    history->row(start, solver, 0.0, startElevation);
+    EarlierRows earlier;
+    if (options.restart && std::filesystem::exists(historyPath)) {
+      earlier = TankHistory::readEarlier(historyPath, startTime + 1e-9 * deck.outputInterval);
+    }
+    history = std::make_unique<TankHistory>(historyPath, deck, solver);
+    if (options.restart) {
+      const double last = history->replay(earlier);
+      if (last < startTime - 1e-9 * deck.outputInterval) {
+        log << "warning: " << historyPath << " held rows up to t = " << last
+            << " s only; the rows up to the checkpoint's t = " << startTime
+            << " s went with the run that wrote it\n";
+      }
+    } else {
+      history->row(first, solver, 0.0, startElevation);
+    }
   }
   std::unique_ptr<FieldOutput> fields;
   if (deck.fieldInterval > 0.0) {
-    fields = std::make_unique<FieldOutput>(solver.domain(), options.outputDirectory);
-    fields->write(solver.fields(), 0.0);
+    fields = std::make_unique<FieldOutput>(solver.domain(), options.outputDirectory, snapshotTimes);
+    if (!options.restart) fields->write(solver.fields(), 0.0);
   }
-  Progress progress(log, options.progressInPlace, deck.progressInterval, 0.0, deck.endTime);
+  const auto writeCheckpoint = [&] {
+    if (history) history->flush();  // the history holds every row up to the checkpoint
+    solver.writeCheckpoint(checkpoint, fields ? fields->times() : std::vector<double>{});
+  };
+  Progress progress(log, options.progressInPlace, deck.progressInterval, startTime, deck.endTime);
   const auto intervals = static_cast<long>(std::ceil(deck.endTime / deck.outputInterval - 1e-9));
   const long fieldEvery = deck.fieldInterval > 0.0
                               ? std::max(1L, std::lround(deck.fieldInterval / deck.outputInterval))
                               : 0;
-  TankKinematics begin = start;
-  for (long n = 1; n <= intervals; ++n) {
+  // The intervals already done: those ending at or before the start (a restart's time).
+  const long done = static_cast<long>(std::floor(startTime / deck.outputInterval + 1e-9));
+  double lastCheckpoint = MPI_Wtime();
+  TankKinematics begin = first;
+  for (long n = done + 1; n <= intervals; ++n) {
     const TankKinematics end = tankMotion(
         deck.motion, std::min(static_cast<double>(n) * deck.outputInterval, deck.endTime));
     const long stepsBefore = solver.statistics().steps;
@@ -278,19 +253,29 @@ TankRunSummary runTank(const TankRunDeck& deck, MPI_Comm comm, const TankRunOpti
     const std::string why = checkFlow(solver);
     if (!why.empty()) {
       if (history) history->flush();
-      throw DivergenceError("diverged at fluid step " + std::to_string(solver.statistics().steps) +
+      throw DivergenceError("diverged at fluid step " + std::to_string(solver.totalSteps()) +
                             ", t = " + std::to_string(end.time) + " s: " + why);
     }
     if (rank == 0) progress.update(end.time);
-    int stop = options.stopRequested && options.stopRequested->load() ? 1 : 0, anyStop = 0;
-    MPI_Allreduce(&stop, &anyStop, 1, MPI_INT, MPI_MAX, comm);
+    // One reduction for both decisions, so that every rank takes them alike.
+    const bool due =
+        deck.checkpointInterval > 0.0 && MPI_Wtime() - lastCheckpoint >= deck.checkpointInterval;
+    std::array<int, 2> flags{options.stopRequested && options.stopRequested->load() ? 1 : 0,
+                             due ? 1 : 0};
+    MPI_Allreduce(MPI_IN_PLACE, flags.data(), 2, MPI_INT, MPI_MAX, comm);
     begin = end;
-    if (anyStop != 0 && n < intervals) {
+    if (flags[0] != 0 && n < intervals) {
       summary.stoppedBySignal = true;
       break;
     }
+    if (flags[1] != 0 && n < intervals) {
+      const double checkpointStart = MPI_Wtime();
+      writeCheckpoint();
+      summary.outputSeconds += MPI_Wtime() - checkpointStart;
+      lastCheckpoint = MPI_Wtime();
+    }
   }
-  if (history) history->flush();
+  writeCheckpoint();
   if (rank == 0) {
     progress.update(solver.time(), true);
     progress.finish();

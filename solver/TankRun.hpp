@@ -12,7 +12,14 @@
  * Writes DIR/tank.h5 (rank 0; time history, flushed like history.h5), field snapshots
  * DIR/fields/ + DIR/fields.xdmf (collective) every field_interval, a progress line, and
  * DIR/summary.json with the solver's cost: cell-steps per second per core, seconds per
- * step by phase, pressure iterations, peak memory per cell.
+ * step by phase, pressure iterations, peak memory per cell (of this run: a restarted one
+ * counts its own steps and wall time).
+ * Checkpoints (DIR/checkpoint.h5, TankCheckpoint.hpp) at the end of the first output
+ * interval after every checkpoint_interval of wall time, on a stop signal (the run ends
+ * its interval, writes and exits) and at the end, the history flushed first. A restart
+ * continues from the checkpoint to the deck's end_time (the same deck, or a later end):
+ * the history keeps the earlier run's rows up to the checkpoint, the XDMF its snapshots,
+ * and the steps are those the uninterrupted run takes.
  */
 #include <atomic>
 #include <iosfwd>
@@ -39,6 +46,8 @@ struct TankRunOptions {
   const std::atomic<bool>* stopRequested = nullptr;
   std::ostream* log = nullptr;
   bool progressInPlace = false;
+  /// Continue from outputDirectory's checkpoint (TankCheckpoint.hpp) to the deck's end.
+  bool restart = false;
 };
 
 struct TankRunSummary {

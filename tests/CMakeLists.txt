@@ -84,3 +84,9 @@ add_test(NAME tank_fields_and_restart
                  ${MPIEXEC_EXECUTABLE})
 set_tests_properties(tank_fields_and_restart PROPERTIES LABELS "mpi;io" TIMEOUT 300
                      ENVIRONMENT "${SLOSH6_MPI_ENV}")
+add_test(NAME tank_checkpoint_restart
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/tank_restart.sh $<TARGET_FILE:slosh6>
+                 ${PROJECT_SOURCE_DIR}/input/tank/slosh_box.yaml ${SLOSH6_PYTHON}
+                 ${MPIEXEC_EXECUTABLE})
+set_tests_properties(tank_checkpoint_restart PROPERTIES LABELS "mpi;io" TIMEOUT 300
+                     ENVIRONMENT "${SLOSH6_MPI_ENV}")

@@ -2,7 +2,7 @@
 //
 //   slosh6 run DECK [--set key.path=value]... [--output DIR]
 //   slosh6 check DECK [--set key.path=value]...
-//   slosh6 tank TANKDECK [--set key.path=value]... [--output DIR]   (under mpirun: N ranks)
+//   slosh6 tank TANKDECK [--set key.path=value]... [--output DIR] [--restart]   (mpirun: N ranks)
 //   slosh6 keys
 //   slosh6 --help | --version
 //
@@ -58,7 +58,7 @@ class MpiSession {
 const char* usage =
     "usage: slosh6 run DECK [--set key.path=value]... [--output DIR]\n"
     "       slosh6 check DECK [--set key.path=value]...\n"
-    "       slosh6 tank TANKDECK [--set key.path=value]... [--output DIR]\n"
+    "       slosh6 tank TANKDECK [--set key.path=value]... [--output DIR] [--restart]\n"
     "       slosh6 keys\n"
     "       slosh6 --help | --version\n"
     "\n"
@@ -69,6 +69,8 @@ const char* usage =
     "          thruster sets, time steps)\n"
     "  tank    run one tank's CFD under the deck's prescribed motion (mpirun -np N: N\n"
     "          ranks); writes DIR/tank.h5 and field snapshots with DIR/fields.xdmf\n"
+    "          and DIR/checkpoint.h5 (every checkpoint_interval of wall time, on a stop\n"
+    "          signal and at the end); --restart continues from it to the deck's end_time\n"
     "  keys    print the deck reference (every key, type, unit, default) as Markdown\n"
     "  --set   override a deck key before validation, e.g. --set simulation.end_time=60,\n"
     "          --set tanks.fuel.fill.fraction=0.3, --set 'tanks.*.model={type: frozen}'\n"
@@ -80,6 +82,7 @@ struct Arguments {
   std::string deck;
   std::vector<std::string> overrides;
   std::string output;
+  bool restart = false;
 };
 
 Arguments parse(int argc, char** argv) {
@@ -99,6 +102,8 @@ Arguments parse(int argc, char** argv) {
       a.overrides.push_back(s.substr(6));
     } else if (s == "--output" || s == "-o") {
       a.output = value("--output");
+    } else if (s == "--restart") {
+      a.restart = true;
     } else if (!s.empty() && s[0] == '-') {
       throw InputError("unknown option '" + s + "'\n" + std::string(usage));
     } else if (a.deck.empty()) {
@@ -111,6 +116,9 @@ Arguments parse(int argc, char** argv) {
   if (needsDeck && a.deck.empty()) throw InputError(a.command + ": no deck given\n" + usage);
   if (!needsDeck && a.command != "keys") {
     throw InputError("unknown command '" + a.command + "'\n" + std::string(usage));
+  }
+  if (a.restart && a.command != "tank") {
+    throw InputError("--restart: only slosh6 tank restarts (from DIR/checkpoint.h5)");
   }
   if (a.output.empty() && !a.deck.empty()) {
     a.output = (std::filesystem::path("out") / std::filesystem::path(a.deck).stem()).string();
@@ -152,6 +160,7 @@ int tank(const Arguments& a) {
   options.stopRequested = &stopRequested;
   options.log = &std::cerr;
   options.progressInPlace = isatty(STDERR_FILENO) != 0;
+  options.restart = a.restart;
   const TankRunSummary s = runTank(deck, MPI_COMM_WORLD, options);
   if (MpiSession::rank() == 0) {
     std::cerr << "done: " << s.steps << " fluid steps to t = " << s.endTime << " s in "

@@ -97,6 +97,7 @@ struct TankRunDeck {
   double outputInterval = 0.0;
   double fieldInterval = 0.0;
   double progressInterval = 0.0;
+  double checkpointInterval = 0.0;  ///< s of wall time; 0: at the end and on a stop only
   std::string resolvedYaml;
 };
 

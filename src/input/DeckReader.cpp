@@ -348,6 +348,7 @@ class Reader {
     d.outputInterval = s["output_interval"].as<double>();
     d.fieldInterval = s["field_interval"].as<double>();
     d.progressInterval = s["progress_interval"].as<double>();
+    d.checkpointInterval = s["checkpoint_interval"].as<double>();
   }
 
   ThrustSource thrustSource(const YAML::Node& n, const std::string& path, const Deck& d) {

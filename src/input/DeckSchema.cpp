@@ -531,7 +531,15 @@ const schema::Spec& tankDeckSchema() {
                                          "Wall-clock interval between progress "
                                          "lines.")
                                   .positive(),
-                              "2.0")}))});
+                              "2.0"),
+                  withDefault("checkpoint_interval",
+                              Spec::real("s",
+                                         "Wall-clock interval between checkpoints "
+                                         "(DIR/checkpoint.h5, for --restart), written at the "
+                                         "end of the output interval it falls in; 0: only "
+                                         "at the end and on a stop signal.")
+                                  .nonNegative(),
+                              "900.0")}))});
   }();
   return spec;
 }

@@ -40,6 +40,27 @@ Handle openFileReadOnly(const std::string& path) {
   return {H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose, "opening " + path};
 }
 
+Handle openFileReadOnlySwmr(const std::string& path) {
+  return {H5Fopen(path.c_str(), H5F_ACC_RDONLY | H5F_ACC_SWMR_READ, H5P_DEFAULT), H5Fclose,
+          "opening " + path + " (single-writer/multiple-reader)"};
+}
+
+std::vector<double> readRows(hid_t file, const std::string& path, std::size_t& columns) {
+  const Handle set(H5Dopen2(file, path.c_str(), H5P_DEFAULT), H5Dclose, "opening " + path);
+  const Handle space(H5Dget_space(set.id()), H5Sclose, "dataspace of " + path);
+  const int rank = H5Sget_simple_extent_ndims(space.id());
+  if (rank < 1 || rank > 2) throw std::runtime_error("HDF5: " + path + " is not a table");
+  hsize_t dims[2] = {0, 1};
+  check(H5Sget_simple_extent_dims(space.id(), dims, nullptr), "extent of " + path);
+  columns = rank == 2 ? static_cast<std::size_t>(dims[1]) : 1;
+  std::vector<double> values(static_cast<std::size_t>(dims[0]) * columns);
+  if (!values.empty()) {
+    check(H5Dread(set.id(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()),
+          "reading " + path);
+  }
+  return values;
+}
+
 Handle createGroup(hid_t parent, const std::string& name) {
   return {H5Gcreate2(parent, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose,
           "creating group " + name};

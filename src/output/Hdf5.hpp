@@ -39,9 +39,16 @@ void check(herr_t status, const std::string& what);
 /// newest file format, which single-writer/multiple-reader (SWMR) writing needs.
 [[nodiscard]] Handle createFile(const std::string& path, bool latestFormat = false);
 [[nodiscard]] Handle openFileReadOnly(const std::string& path);
+/// Open a file that a single writer may have left open (SWMR: a killed run's history).
+[[nodiscard]] Handle openFileReadOnlySwmr(const std::string& path);
 [[nodiscard]] Handle createGroup(hid_t parent, const std::string& name);
 
 void writeAttribute(hid_t object, const std::string& name, const std::string& value);
+
+/// A float64 dataset of rows x columns (or rows), row-major; `columns` set to its second
+/// dimension (1 for a one-dimensional dataset).
+[[nodiscard]] std::vector<double> readRows(hid_t file, const std::string& path,
+                                           std::size_t& columns);
 void writeAttribute(hid_t object, const std::string& name, double value);
 
 /// A float64 dataset of rows x columns (columns 0: one-dimensional), growing by rows,

@@ -1,0 +1,186 @@
+#include "TankCheckpoint.hpp"
+
+#include <petscviewerhdf5.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "Projection.hpp"
+#include "TankFlowSolver.hpp"
+#include "WallLayers.hpp"
+#include "WallWetting.hpp"
+#include "core/Errors.hpp"
+
+namespace slosh6 {
+namespace {
+
+using ViewerHandle = PetscHandle<PetscViewer, PetscViewerDestroy>;
+
+void writeAttribute(PetscViewer viewer, const char* name, double value) {
+  SLOSH6_PETSC(PetscViewerHDF5WriteAttribute(viewer, "/", name, PETSC_DOUBLE, &value));
+}
+
+double readAttribute(PetscViewer viewer, const char* name) {
+  double value = 0.0;
+  SLOSH6_PETSC(PetscViewerHDF5ReadAttribute(viewer, "/", name, PETSC_DOUBLE, nullptr, &value));
+  return value;
+}
+
+void view(Vec v, const char* name, PetscViewer viewer) {
+  SLOSH6_PETSC(PetscObjectSetName(reinterpret_cast<PetscObject>(v), name));
+  SLOSH6_PETSC(VecView(v, viewer));
+}
+
+void load(Vec v, const char* name, PetscViewer viewer) {
+  SLOSH6_PETSC(PetscObjectSetName(reinterpret_cast<PetscObject>(v), name));
+  SLOSH6_PETSC(VecLoad(v, viewer));
+}
+
+/// A vector of `local` values on each rank of comm, holding `values`.
+VecHandle spread(MPI_Comm comm, const std::vector<double>& values) {
+  VecHandle v;
+  SLOSH6_PETSC(VecCreateMPI(comm, static_cast<PetscInt>(values.size()), PETSC_DETERMINE, v.out()));
+  VecWriteArray out(v.get());
+  std::copy(values.begin(), values.end(), out.data());
+  return v;
+}
+
+}  // namespace
+
+void checkCheckpoint(const std::string& path, MPI_Comm comm, const UniformGrid& grid) {
+  if (!std::filesystem::exists(path)) {
+    throw InputError(path +
+                     ": no checkpoint to restart from (a run with this --output writes "
+                     "one every simulation.checkpoint_interval, on a stop signal and at "
+                     "its end)");
+  }
+  ViewerHandle viewer;
+  SLOSH6_PETSC(PetscViewerHDF5Open(comm, path.c_str(), FILE_MODE_READ, viewer.out()));
+  int ranks = 1;
+  MPI_Comm_size(comm, &ranks);
+  const auto expect = [&](const char* name, double here, const std::string& what) {
+    const double there = readAttribute(viewer.get(), name);
+    if (std::abs(there - here) > 1e-12 * std::abs(here)) {
+      throw InputError(path + ": written with " + what + " " + std::to_string(there) +
+                       ", this run has " + std::to_string(here) +
+                       " (a restart needs the same grid and rank count)");
+    }
+  };
+  expect("cells_x", grid.n[0], "cells along x");
+  expect("cells_y", grid.n[1], "cells along y");
+  expect("cells_z", grid.n[2], "cells along z");
+  expect("cell_size", grid.h, "cell size");
+  expect("ranks", ranks, "ranks");
+}
+
+void TankFlowSolver::writeCheckpoint(const std::string& path,
+                                     const std::vector<double>& snapshotTimes) const {
+  const std::string partial = path + ".tmp";
+  {
+    ViewerHandle viewer;
+    SLOSH6_PETSC(
+        PetscViewerHDF5Open(domain_->comm(), partial.c_str(), FILE_MODE_WRITE, viewer.out()));
+    VecHandle global;
+    SLOSH6_PETSC(DMCreateGlobalVector(domain_->dm(), global.out()));
+    const auto field = [&](const char* name, const GhostedField& g) {
+      g.toGlobal(global.get());
+      view(global.get(), name, viewer.get());
+    };
+    const FlowFields& f = *fields_;
+    field("c", f.c);
+    field("p", f.p);
+    field("face_u_x", f.u[0]);
+    field("face_u_y", f.u[1]);
+    field("face_u_z", f.u[2]);
+    const Vec previous = projection_->pressureSolver().history();
+    if (previous != nullptr) view(previous, "p_previous", viewer.get());
+    std::vector<double> layers;
+    if (wallLayers_) wallLayers_->appendState(layers);
+    const VecHandle layerState = spread(domain_->comm(), layers);
+    PetscInt layerValues = 0;
+    SLOSH6_PETSC(VecGetSize(layerState.get(), &layerValues));
+    if (layerValues > 0) view(layerState.get(), "wall_layers", viewer.get());
+    const bool root = domain_->rank() == 0;
+    if (!snapshotTimes.empty()) {
+      const VecHandle times = spread(domain_->comm(), root ? snapshotTimes : std::vector<double>{});
+      view(times.get(), "snapshot_times", viewer.get());
+    }
+    const UniformGrid& g = grid();
+    writeAttribute(viewer.get(), "time", time_);
+    writeAttribute(viewer.get(), "total_steps", static_cast<double>(totalSteps_));
+    writeAttribute(viewer.get(), "cells_x", g.n[0]);
+    writeAttribute(viewer.get(), "cells_y", g.n[1]);
+    writeAttribute(viewer.get(), "cells_z", g.n[2]);
+    writeAttribute(viewer.get(), "cell_size", g.h);
+    writeAttribute(viewer.get(), "ranks", domain_->size());
+    writeAttribute(viewer.get(), "wall_layer_values", static_cast<double>(layerValues));
+    writeAttribute(viewer.get(), "snapshots", static_cast<double>(snapshotTimes.size()));
+    writeAttribute(viewer.get(), "has_previous_pressure", previous != nullptr ? 1.0 : 0.0);
+  }
+  MPI_Barrier(domain_->comm());
+  if (domain_->rank() == 0) std::filesystem::rename(partial, path);
+  MPI_Barrier(domain_->comm());
+}
+
+std::vector<double> TankFlowSolver::readCheckpoint(const std::string& path) {
+  checkCheckpoint(path, domain_->comm(), grid());
+  ViewerHandle viewer;
+  SLOSH6_PETSC(PetscViewerHDF5Open(domain_->comm(), path.c_str(), FILE_MODE_READ, viewer.out()));
+  std::vector<double> layers;
+  if (wallLayers_) wallLayers_->appendState(layers);
+  double layerValues = static_cast<double>(layers.size());
+  MPI_Allreduce(MPI_IN_PLACE, &layerValues, 1, MPI_DOUBLE, MPI_SUM, domain_->comm());
+  if (readAttribute(viewer.get(), "wall_layer_values") != layerValues) {
+    throw InputError(path + ": written with another wall shear model (wall layers " +
+                     std::to_string(readAttribute(viewer.get(), "wall_layer_values")) +
+                     " values, this run " + std::to_string(layerValues) + ")");
+  }
+
+  FlowFields& f = *fields_;
+  VecHandle global;
+  SLOSH6_PETSC(DMCreateGlobalVector(domain_->dm(), global.out()));
+  const auto field = [&](const char* name, GhostedField& target) {
+    load(global.get(), name, viewer.get());
+    target.fromGlobal(global.get());
+    target.updateGhosts();
+  };
+  field("c", f.c);
+  field("p", f.p);
+  field("face_u_x", f.u[0]);
+  field("face_u_y", f.u[1]);
+  field("face_u_z", f.u[2]);
+  PressureSolver& pressure = projection_->pressureSolver();
+  if (readAttribute(viewer.get(), "has_previous_pressure") > 0.0) {
+    load(pressure.historyStorage(), "p_previous", viewer.get());
+    pressure.historyRestored();
+  } else {
+    pressure.forgetHistory();
+  }
+  if (layerValues > 0.0) {
+    const VecHandle state = spread(domain_->comm(), layers);
+    load(state.get(), "wall_layers", viewer.get());
+    const VecReadArray values(state.get());
+    wallLayers_->setState(values.data());
+  }
+  std::vector<double> snapshotTimes;
+  const auto snapshots = static_cast<std::size_t>(readAttribute(viewer.get(), "snapshots"));
+  if (snapshots > 0) {
+    const VecHandle times =
+        spread(domain_->comm(), std::vector<double>(domain_->rank() == 0 ? snapshots : 0, 0.0));
+    load(times.get(), "snapshot_times", viewer.get());
+    if (domain_->rank() == 0) {
+      const VecReadArray values(times.get());
+      snapshotTimes.assign(values.data(), values.data() + snapshots);
+    }
+    snapshotTimes.resize(snapshots);
+    MPI_Bcast(snapshotTimes.data(), static_cast<int>(snapshots), MPI_DOUBLE, 0, domain_->comm());
+  }
+  time_ = readAttribute(viewer.get(), "time");
+  totalSteps_ = std::lround(readAttribute(viewer.get(), "total_steps"));
+  wetting_->fill(f.c);
+  updateProperties();
+  integrate();
+  return snapshotTimes;
+}
+
+}  // namespace slosh6

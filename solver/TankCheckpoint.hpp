@@ -1,0 +1,41 @@
+#pragma once
+/*
+ * TankCheckpoint: a tank solver's whole state in one HDF5 file, so that a run stopped at
+ * any point (a batch job's wall-clock limit, a signal, a crash after the last checkpoint)
+ * continues as if it had not stopped: the restarted steps are those the uninterrupted run
+ * would have taken, to round-off.
+ *
+ * Written collectively (PetscViewerHDF5) by TankFlowSolver::writeCheckpoint, read back by
+ * TankFlowSolver::readCheckpoint. Datasets, the fields in the DMDA's natural ordering
+ * (nz x ny x nx, independent of the decomposition):
+ *   c, p, face_u_x, face_u_y, face_u_z   as in a field snapshot (FieldOutput.hpp), so a
+ *                                        checkpoint is also a valid `initial: file`
+ *   p_previous                           the pressure before the last (the pressure
+ *                                        solve's extrapolated guess), if there is one
+ *   wall_layers                          the Stokes layers' deficits (WallLayers.hpp), in
+ *                                        the ranks' order: read back on the same rank count
+ *   snapshot_times                       times of the field snapshots written so far
+ * Attributes on "/": time, total_steps (the VOF sweeps alternate with the step's parity),
+ * cells_x, cells_y, cells_z, cell_size, ranks, snapshots, has_previous_pressure.
+ * What the next step recomputes (densities, curvature, wetting ghosts, integrals) is not
+ * stored. The file is written as PATH.tmp and renamed, so a kill while writing leaves the
+ * previous checkpoint intact.
+ */
+#include <string>
+
+#include <mpi.h>
+
+#include "UniformGrid.hpp"
+
+namespace slosh6 {
+
+/// Throws InputError naming `path` unless its checkpoint was written on `grid` by as many
+/// ranks as `comm` has (collective).
+void checkCheckpoint(const std::string& path, MPI_Comm comm, const UniformGrid& grid);
+
+/// The checkpoint of a run writing to `directory`.
+[[nodiscard]] inline std::string checkpointPath(const std::string& directory) {
+  return directory + "/checkpoint.h5";
+}
+
+}  // namespace slosh6
