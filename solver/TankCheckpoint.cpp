@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <sstream>
 
 #include "Projection.hpp"
 #include "TankFlowSolver.hpp"
@@ -61,9 +62,10 @@ void checkCheckpoint(const std::string& path, MPI_Comm comm, const UniformGrid& 
   const auto expect = [&](const char* name, double here, const std::string& what) {
     const double there = readAttribute(viewer.get(), name);
     if (std::abs(there - here) > 1e-12 * std::abs(here)) {
-      throw InputError(path + ": written with " + what + " " + std::to_string(there) +
-                       ", this run has " + std::to_string(here) +
-                       " (a restart needs the same grid and rank count)");
+      std::ostringstream message;
+      message << path << ": written with " << what << " " << there << ", this run has " << here
+              << " (a restart needs the same grid and rank count)";
+      throw InputError(message.str());
     }
   };
   expect("cells_x", grid.n[0], "cells along x");
@@ -130,10 +132,12 @@ std::vector<double> TankFlowSolver::readCheckpoint(const std::string& path) {
   if (wallLayers_) wallLayers_->appendState(layers);
   double layerValues = static_cast<double>(layers.size());
   MPI_Allreduce(MPI_IN_PLACE, &layerValues, 1, MPI_DOUBLE, MPI_SUM, domain_->comm());
-  if (readAttribute(viewer.get(), "wall_layer_values") != layerValues) {
-    throw InputError(path + ": written with another wall shear model (wall layers " +
-                     std::to_string(readAttribute(viewer.get(), "wall_layer_values")) +
-                     " values, this run " + std::to_string(layerValues) + ")");
+  const double written = readAttribute(viewer.get(), "wall_layer_values");
+  if (written != layerValues) {
+    std::ostringstream message;
+    message << path << ": written with another wall shear model (" << written
+            << " wall-layer values, this run " << layerValues << ")";
+    throw InputError(message.str());
   }
 
   FlowFields& f = *fields_;

@@ -248,13 +248,20 @@ TankRunSummary runTank(const TankRunDeck& deck, MPI_Comm comm, const TankRunOpti
     const double outputStart = MPI_Wtime();
     const std::array<double, 2> elevation = wallElevations(solver);
     if (history) history->row(end, solver, meanIts, elevation);
-    if (fieldEvery > 0 && n % fieldEvery == 0) fields->write(solver.fields(), end.time);
+    const bool snapshot = fieldEvery > 0 && n % fieldEvery == 0;
+    if (snapshot) fields->write(solver.fields(), end.time);
     summary.outputSeconds += MPI_Wtime() - outputStart;
     const std::string why = checkFlow(solver);
     if (!why.empty()) {
+      // What the run has, for the diagnosis: the history, and the diverged fields as the
+      // last snapshot (no checkpoint: the one before stays the state to restart from).
       if (history) history->flush();
+      if (fields && !snapshot) fields->write(solver.fields(), end.time);
       throw DivergenceError("diverged at fluid step " + std::to_string(solver.totalSteps()) +
-                            ", t = " + std::to_string(end.time) + " s: " + why);
+                            ", t = " + std::to_string(end.time) + " s: " + why +
+                            (fields ? " (its fields are the last snapshot in " +
+                                          options.outputDirectory + "/fields.xdmf)"
+                                    : ""));
     }
     if (rank == 0) progress.update(end.time);
     // One reduction for both decisions, so that every rank takes them alike.

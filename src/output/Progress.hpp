@@ -35,7 +35,8 @@ class Progress {
     char line[160];
     std::snprintf(line, sizeof line,
                   "t = %.3f / %.3f s (%3.0f%%)  wall %s  x%.3g real time  ETA %s", t, end_,
-                  100.0 * done / (end_ - start_), clock(wall).c_str(), speed, clock(eta).c_str());
+                  end_ > start_ ? 100.0 * done / (end_ - start_) : 100.0, clock(wall).c_str(),
+                  speed, clock(eta).c_str());
     out_ << (inPlace_ ? "\r" : "") << line << (inPlace_ ? "" : "\n") << std::flush;
     printed_ = true;
   }
