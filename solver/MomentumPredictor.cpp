@@ -31,12 +31,13 @@ inline double muscl(double upstream, double donor, double downstream) {
 /// velocity components, on both sides).
 class EdgeViscosities {
  public:
-  EdgeViscosities(const FlowFields& f, const IndexBox& owned)
-      : region_(owned.grown(1)),
-        edges_{Field3<double>(region_), Field3<double>(region_), Field3<double>(region_)} {
+  /// storage: the scratch's arrays, (re)sized here; every value is written.
+  EdgeViscosities(const FlowFields& f, const IndexBox& owned, PredictorScratch& storage)
+      : region_(owned.grown(1)), edges_(storage.edgeViscosity) {
     const IndexBox cells = owned.grown(2);
-    Field3<double> inverse(cells);  // 1/mu in fluid cells, 0 in solid ones
-    Field3<double> fluid(cells);
+    Field3<double>& inverse = sized(storage.inverseViscosity, cells);  // 1/mu, 0 in solids
+    Field3<double>& fluid = sized(storage.fluid, cells);
+    for (Field3<double>& edge : edges_) sized(edge, region_);
     forEachCell(cells, [&](int i, int j, int k) {
       const bool open = f.volume(i, j, k) > 0.0;
       inverse(i, j, k) = open ? 1.0 / f.mu(i, j, k) : 0.0;
@@ -67,8 +68,13 @@ class EdgeViscosities {
   [[nodiscard]] const IndexBox& region() const { return region_; }
 
  private:
+  static Field3<double>& sized(Field3<double>& field, const IndexBox& box) {
+    if (field.box().start != box.start || field.box().size != box.size) field = Field3<double>(box);
+    return field;
+  }
+
   IndexBox region_;
-  std::array<Field3<double>, 3> edges_;
+  std::array<Field3<double>, 3>& edges_;
 };
 
 /// Mass and momentum transported through the faces of one control volume, per unit area
@@ -183,16 +189,11 @@ class FaceStencil {
     return sum / h;
   }
 
-  /// Velocity vector at face F (the other components averaged from four faces).
-  [[nodiscard]] Vec3 velocity(std::ptrdiff_t F) const {
-    Vec3 v;
-    const std::ptrdiff_t left = F - step(d_);
-    for (int e = 0; e < 3; ++e) {
-      const double* ue = u_[e];
-      const std::ptrdiff_t se = step(e);
-      v[e] = e == d_ ? ue[F] : 0.25 * (ue[F] + ue[F + se] + ue[left] + ue[left + se]);
-    }
-    return v;
+  /// Velocity component e != d at face F, averaged from the four e-faces around it.
+  [[nodiscard]] double crossVelocity(std::ptrdiff_t F, int e) const {
+    const double* ue = u_[e];
+    const std::ptrdiff_t se = step(e), left = F - step(d_);
+    return 0.25 * (ue[F] + ue[F + se] + ue[left] + ue[left + se]);
   }
 
  private:
@@ -249,22 +250,28 @@ void predictMomentum(const FlowFields& fields, const UniformGrid& grid, const In
   const Vec3& f = in.kinematics.specificForce;
   const Vec3& w = in.kinematics.omega;
   const Vec3& wdot = in.kinematics.omegaDot;
-  const EdgeViscosities edges(fields, owned);
+  PredictorScratch local;
+  PredictorScratch& scratch = in.scratch != nullptr ? *in.scratch : local;
+  const EdgeViscosities edges(fields, owned, scratch);
   // Transport divergences of the owned faces, on the ghosted box's indexing.
   const std::size_t ghosted = fields.rho.field().box().count();
-  const std::unique_ptr<double[]> divMass = std::make_unique_for_overwrite<double[]>(ghosted);
-  const std::unique_ptr<double[]> divMomentum = std::make_unique_for_overwrite<double[]>(ghosted);
-  const std::unique_ptr<double[]> fluxMass = std::make_unique_for_overwrite<double[]>(ghosted);
-  const std::unique_ptr<double[]> fluxMomentum = std::make_unique_for_overwrite<double[]>(ghosted);
+  for (std::vector<double>* v :
+       {&scratch.divMass, &scratch.divMomentum, &scratch.fluxMass, &scratch.fluxMomentum}) {
+    if (v->size() != ghosted) v->assign(ghosted, 0.0);
+  }
+  double* divMass = scratch.divMass.data();
+  double* divMomentum = scratch.divMomentum.data();
   if (in.wallLayers != nullptr) in.wallLayers->loads() = {};
+  const bool rotating = w.squaredNorm() > 0.0;
   for (int d = 0; d < 3; ++d) {
     const auto ud = static_cast<std::size_t>(d);
+    const int a = (d + 1) % 3, b = (d + 2) % 3;  // the axes across d, cyclic
     const FaceStencil s(fields, in.densityBefore != nullptr ? *in.densityBefore : fields.rhoFace,
                         edges, d);
     const Array3<const double> aperture = fields.aperture[ud].view();
     Array3<double> out = uStar[ud].view();
-    s.transportDivergence(owned, divMass.get(), divMomentum.get(), fluxMass.get(),
-                          fluxMomentum.get());
+    s.transportDivergence(owned, divMass, divMomentum, scratch.fluxMass.data(),
+                          scratch.fluxMomentum.data());
     forEachCell(owned, [&](int i, int j, int k) {
       if (!(aperture(i, j, k) > 0.0)) {
         out(i, j, k) = 0.0;
@@ -276,8 +283,9 @@ void predictMomentum(const FlowFields& fields, const UniformGrid& grid, const In
       // The potential part (-f - omega x (omega x x)) acts on the face's weight density,
       // the Euler and Coriolis terms on its inertia (FaceDensity.hpp).
       const double weight = fields.weightFace[ud](i, j, k) / rhoF;
-      const Vec3 body =
-          weight * (-f - w.cross(w.cross(x))) - wdot.cross(x) - 2.0 * w.cross(s.velocity(F));
+      // Component d alone; (w x v)_d = w_a v_b - w_b v_a needs the two other components.
+      double body = weight * (-f[d] - w.cross(w.cross(x))[d]) - wdot.cross(x)[d];
+      if (rotating) body -= 2.0 * (w[a] * s.crossVelocity(F, b) - w[b] * s.crossVelocity(F, a));
       const double cL = fields.c.view().shifted(i, j, k, d, -1), cR = fields.c(i, j, k);
       double tension = 0.0;
       if (cR != cL) {
@@ -287,7 +295,7 @@ void predictMomentum(const FlowFields& fields, const UniformGrid& grid, const In
       }
       const std::ptrdiff_t edge = edges.region().linearIndex(i, j, k);
       out(i, j, k) = s.transported(F, divMass[F], divMomentum[F], h, in.dt) +
-                     in.dt * (s.viscous(F, edge, h) / rhoF + body[d] + tension);
+                     in.dt * (s.viscous(F, edge, h) / rhoF + body + tension);
     });
     if (in.wallLayers != nullptr)
       applyWallLayers(fields, grid, edges, d, in.dt, *in.wallLayers, out);

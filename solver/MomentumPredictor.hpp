@@ -34,6 +34,10 @@
  * face's weight density instead (fields.weightFace, FaceDensity.hpp), the pressure of the
  * free surface's cells then being the cell average of the hydrostatic one.
  */
+#include <array>
+#include <vector>
+
+#include "Array3.hpp"
 #include "FlowFields.hpp"
 #include "FluidModel.hpp"
 #include "UniformGrid.hpp"
@@ -41,6 +45,14 @@
 namespace slosh6 {
 
 class WallLayers;
+
+/// Work arrays of predictMomentum, kept between calls so that a step allocates nothing
+/// (sized at the first call on a box, overwritten wherever read).
+struct PredictorScratch {
+  std::vector<double> divMass, divMomentum, fluxMass, fluxMomentum;  ///< ghosted box
+  Field3<double> inverseViscosity, fluid;                            ///< owned box + 2
+  std::array<Field3<double>, 3> edgeViscosity;                       ///< owned box + 1
+};
 
 struct PredictorInputs {
   TankKinematics kinematics;  ///< at the middle of the step
@@ -51,6 +63,8 @@ struct PredictorInputs {
   /// Wall shear from these layers, advanced over the step (WallLayers.hpp); null: the
   /// grid's own.
   WallLayers* wallLayers = nullptr;
+  /// Work arrays to reuse; null: allocated for this call.
+  PredictorScratch* scratch = nullptr;
 };
 
 /// Write u*[d] on the owned faces (ghosts not updated). fields.u holds u^n with ghosts.

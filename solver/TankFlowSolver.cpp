@@ -209,6 +209,7 @@ TankFlowSolver::TankFlowSolver(MPI_Comm comm, const TankShape& shape, const Flui
       std::make_unique<Projection>(*domain_, f, settings.pressureTolerance, settings.rebuildFactor);
   uStar_ = std::make_unique<FaceFields>(makeFaceFields(*domain_));
   densityBefore_ = std::make_unique<FaceFields>(makeFaceFields(*domain_));
+  predictorScratch_ = std::make_unique<PredictorScratch>();
   integrate();
 }
 
@@ -251,7 +252,8 @@ void TankFlowSolver::step(const TankKinematics& middle, double dt) {
   t0 = MPI_Wtime();
   stats_.secondsCurvature += t0 - t1;
   predictMomentum(f, grid(), owned,
-                  {middle, dt, fluids_.surfaceTension, densityBefore_.get(), wallLayers_.get()},
+                  {middle, dt, fluids_.surfaceTension, densityBefore_.get(), wallLayers_.get(),
+                   predictorScratch_.get()},
                   *uStar_);
   t1 = MPI_Wtime();
   stats_.secondsMomentum += t1 - t0;

@@ -67,6 +67,7 @@ struct SolverStatistics {
 };
 
 class Projection;
+struct PredictorScratch;
 class VofAdvection;
 class WallLayers;
 
@@ -128,6 +129,7 @@ class TankFlowSolver {
   std::unique_ptr<Projection> projection_;
   std::unique_ptr<FaceFields> uStar_;
   std::unique_ptr<FaceFields> densityBefore_;  ///< face densities at the start of the step
+  std::unique_ptr<PredictorScratch> predictorScratch_;
   std::unique_ptr<WallWetting> wetting_;
   std::unique_ptr<WallLayers> wallLayers_;  ///< null: resolved wall shear
   double time_ = 0.0;
