@@ -65,11 +65,18 @@ void FieldOutput::write(const FlowFields& f, double t) {
 double FieldOutput::read(const TankDomain& domain, const std::string& path, FlowFields& f) {
   ViewerHandle viewer;
   SLOSH6_PETSC(PetscViewerHDF5Open(domain.comm(), path.c_str(), FILE_MODE_READ, viewer.out()));
+  readFields(domain, viewer.get(), f);
+  double t = 0.0;
+  SLOSH6_PETSC(PetscViewerHDF5ReadAttribute(viewer.get(), "/", "time", PETSC_DOUBLE, nullptr, &t));
+  return t;
+}
+
+void FieldOutput::readFields(const TankDomain& domain, PetscViewer viewer, FlowFields& f) {
   VecHandle global;
   SLOSH6_PETSC(DMCreateGlobalVector(domain.dm(), global.out()));
   const auto readField = [&](const char* name, GhostedField& field) {
     SLOSH6_PETSC(PetscObjectSetName(reinterpret_cast<PetscObject>(global.get()), name));
-    SLOSH6_PETSC(VecLoad(global.get(), viewer.get()));
+    SLOSH6_PETSC(VecLoad(global.get(), viewer));
     field.fromGlobal(global.get());
     field.updateGhosts();
   };
@@ -78,9 +85,6 @@ double FieldOutput::read(const TankDomain& domain, const std::string& path, Flow
   readField("face_u_x", f.u[0]);
   readField("face_u_y", f.u[1]);
   readField("face_u_z", f.u[2]);
-  double t = 0.0;
-  SLOSH6_PETSC(PetscViewerHDF5ReadAttribute(viewer.get(), "/", "time", PETSC_DOUBLE, nullptr, &t));
-  return t;
 }
 
 void FieldOutput::writeXdmf() const {

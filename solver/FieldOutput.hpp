@@ -36,6 +36,8 @@ class FieldOutput {
   /// Read c, the face velocities and p of a snapshot written on the same grid into
   /// `fields` (collective); returns the snapshot's time.
   static double read(const TankDomain& domain, const std::string& path, FlowFields& fields);
+  /// The same from a file open for reading (a snapshot or a checkpoint).
+  static void readFields(const TankDomain& domain, PetscViewer viewer, FlowFields& fields);
 
  private:
   void writeXdmf() const;

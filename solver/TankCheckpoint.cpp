@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "FieldOutput.hpp"
 #include "Projection.hpp"
 #include "TankFlowSolver.hpp"
 #include "WallLayers.hpp"
@@ -141,18 +142,7 @@ std::vector<double> TankFlowSolver::readCheckpoint(const std::string& path) {
   }
 
   FlowFields& f = *fields_;
-  VecHandle global;
-  SLOSH6_PETSC(DMCreateGlobalVector(domain_->dm(), global.out()));
-  const auto field = [&](const char* name, GhostedField& target) {
-    load(global.get(), name, viewer.get());
-    target.fromGlobal(global.get());
-    target.updateGhosts();
-  };
-  field("c", f.c);
-  field("p", f.p);
-  field("face_u_x", f.u[0]);
-  field("face_u_y", f.u[1]);
-  field("face_u_z", f.u[2]);
+  FieldOutput::readFields(*domain_, viewer.get(), f);
   PressureSolver& pressure = projection_->pressureSolver();
   if (readAttribute(viewer.get(), "has_previous_pressure") > 0.0) {
     load(pressure.historyStorage(), "p_previous", viewer.get());
