@@ -23,52 +23,77 @@ struct Sums {
   [[nodiscard]] Vec3 vec(std::size_t at) const { return {v[at], v[at + 1], v[at + 2]}; }
 };
 
+/// The flow fields of one cell, read through raw pointers on the ghosted box that they
+/// all share (each field's own operator() recomputes its views and index).
+struct CellReader {
+  explicit CellReader(const FlowFields& f)
+      : volume(data(f.volume)),
+        c(data(f.c)),
+        p(data(f.p)),
+        u{data(f.u[0]), data(f.u[1]), data(f.u[2])},
+        aperture{data(f.aperture[0]), data(f.aperture[1]), data(f.aperture[2])},
+        wall{data(f.wall[0]), data(f.wall[1]), data(f.wall[2])},
+        box(f.c.field().box()),
+        step{box.stride(0), box.stride(1), box.stride(2)} {}
+  static const double* data(const GhostedField& g) { return g.field().values().data(); }
+
+  /// Per direction the mean of the pressure differences across the cell's open faces.
+  [[nodiscard]] Vec3 pressureGradient(std::ptrdiff_t n, double h) const {
+    Vec3 g = Vec3::Zero();
+    for (std::size_t d = 0; d < 3; ++d) {
+      const std::ptrdiff_t s = step[d];
+      double sum = 0.0;
+      int open = 0;
+      if (aperture[d][n] > 0.0) {
+        sum += (p[n] - p[n - s]) / h;
+        ++open;
+      }
+      if (aperture[d][n + s] > 0.0) {
+        sum += (p[n + s] - p[n]) / h;
+        ++open;
+      }
+      g[static_cast<Eigen::Index>(d)] = open > 0 ? sum / open : 0.0;
+    }
+    return g;
+  }
+
+  const double *volume, *c, *p;
+  std::array<const double*, 3> u, aperture, wall;
+  IndexBox box;
+  std::array<std::ptrdiff_t, 3> step;
+};
+
 }  // namespace
 
 Vec3 cellPressureGradient(const FlowFields& f, double h, int i, int j, int k) {
-  Vec3 g = Vec3::Zero();
-  for (int d = 0; d < 3; ++d) {
-    const Array3<const double> a = f.aperture[static_cast<std::size_t>(d)].view();
-    const Array3<const double> p = f.p.view();
-    double sum = 0.0;
-    int open = 0;
-    if (a(i, j, k) > 0.0) {
-      sum += (p(i, j, k) - p.shifted(i, j, k, d, -1)) / h;
-      ++open;
-    }
-    if (a.shifted(i, j, k, d, 1) > 0.0) {
-      sum += (p.shifted(i, j, k, d, 1) - p(i, j, k)) / h;
-      ++open;
-    }
-    g[d] = open > 0 ? sum / open : 0.0;
-  }
-  return g;
+  const CellReader r(f);
+  return r.pressureGradient(r.box.linearIndex(i, j, k), h);
 }
 
 TankIntegrals integrateTank(const FlowFields& f, const UniformGrid& grid, const IndexBox& owned,
                             const FluidPair& fluids, MPI_Comm comm, const WallLoads* layerShear) {
   const double h = grid.h;
   const double cell = grid.cellVolume();
+  const CellReader cells(f);
   Sums s;
   forEachCell(owned, [&](int i, int j, int k) {
-    const double volume = f.volume(i, j, k);
+    const std::ptrdiff_t n = cells.box.linearIndex(i, j, k);
+    const double volume = cells.volume[n];
     if (!(volume > 0.0)) return;
     const Vec3 x = grid.cellCentre(i, j, k);
-    const double c = f.c(i, j, k);
+    const double c = cells.c[n];
     const double m = fluids.density(c) * volume * cell;
-    Vec3 u;
-    for (int d = 0; d < 3; ++d) {
-      const Array3<const double> ud = f.u[static_cast<std::size_t>(d)].view();
-      u[d] = 0.5 * (ud(i, j, k) + ud.shifted(i, j, k, d, 1));
-    }
-    const Vec3 pressureForce = volume * cell * cellPressureGradient(f, h, i, j, k);
+    const Vec3 u(0.5 * (cells.u[0][n] + cells.u[0][n + cells.step[0]]),
+                 0.5 * (cells.u[1][n] + cells.u[1][n + cells.step[1]]),
+                 0.5 * (cells.u[2][n] + cells.u[2][n + cells.step[2]]));
+    const Vec3 pressureForce = volume * cell * cells.pressureGradient(n, h);
     s.add(Sums::force, pressureForce);
     s.add(Sums::moment, x.cross(pressureForce));
-    const Vec3 wall(f.wall[0](i, j, k), f.wall[1](i, j, k), f.wall[2](i, j, k));
+    const Vec3 wall(cells.wall[0][n], cells.wall[1][n], cells.wall[2][n]);
     const double area = layerShear == nullptr ? wall.norm() : 0.0;  // else: the layers' shear
     if (area > 0.0) {
-      const Vec3 n = wall / area;
-      const Vec3 tangential = u - u.dot(n) * n;
+      const Vec3 normal = wall / area;
+      const Vec3 tangential = u - u.dot(normal) * normal;
       const double distance = std::max(0.5 * volume * cell / area, minimumWallDistance * h);
       const Vec3 shear = fluids.viscosity(c) * tangential * area / distance;
       s.add(Sums::vforce, shear);
@@ -77,9 +102,9 @@ TankIntegrals integrateTank(const FlowFields& f, const UniformGrid& grid, const 
     s.v[Sums::mass] += m;
     s.add(Sums::first, m * x);
     // Second moments sum m x_r x_q (upper triangle); the inertia is formed from them once.
-    for (int r = 0; r < 3; ++r) {
-      for (int q = r; q < 3; ++q)
-        s.v[Sums::second + static_cast<std::size_t>(3 * r + q)] += m * x[r] * x[q];
+    for (int a = 0; a < 3; ++a) {
+      for (int q = a; q < 3; ++q)
+        s.v[Sums::second + static_cast<std::size_t>(3 * a + q)] += m * x[a] * x[q];
     }
     s.add(Sums::momentum, m * u);
     s.add(Sums::angular, x.cross(m * u));
