@@ -39,6 +39,9 @@ struct InitialSurface {
   Vec3 centre = Vec3::Zero();
   /// File: a field snapshot written earlier on the same grid (FieldOutput.hpp).
   std::string file;
+  /// Any kind: the fields from this snapshot or checkpoint instead (a restart), the kind
+  /// still choosing the decomposition (TankFlowSolver) so that it is the first run's.
+  std::string fieldsFrom;
 };
 
 /// Sub-samples per cell edge in cells cut by the free surface (4096 points: fractions to

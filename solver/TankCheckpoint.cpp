@@ -1,7 +1,9 @@
 #include "TankCheckpoint.hpp"
 
+#include <hdf5.h>
 #include <petscviewerhdf5.h>
 
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <sstream>
@@ -17,6 +19,12 @@ namespace slosh6 {
 namespace {
 
 using ViewerHandle = PetscHandle<PetscViewer, PetscViewerDestroy>;
+
+/// The root attribute that marks a checkpoint, and its layout's version.
+constexpr const char* formatTag = "slosh6_tank_checkpoint";
+constexpr double formatVersion = 1.0;
+/// Root attributes of the process grid (ranks along x, y, z).
+constexpr std::array<const char*, 3> ranksAlong{"ranks_x", "ranks_y", "ranks_z"};
 
 void writeAttribute(PetscViewer viewer, const char* name, double value) {
   SLOSH6_PETSC(PetscViewerHDF5WriteAttribute(viewer, "/", name, PETSC_DOUBLE, &value));
@@ -56,8 +64,17 @@ void checkCheckpoint(const std::string& path, MPI_Comm comm, const UniformGrid& 
                      "one every simulation.checkpoint_interval, on a stop signal and at "
                      "its end)");
   }
+  if (H5Fis_hdf5(path.c_str()) <= 0) {
+    throw InputError(path + ": not a slosh6 tank checkpoint (not an HDF5 file)");
+  }
   ViewerHandle viewer;
   SLOSH6_PETSC(PetscViewerHDF5Open(comm, path.c_str(), FILE_MODE_READ, viewer.out()));
+  PetscBool tagged = PETSC_FALSE;
+  SLOSH6_PETSC(PetscViewerHDF5HasAttribute(viewer.get(), "/", formatTag, &tagged));
+  if (!tagged || readAttribute(viewer.get(), formatTag) != formatVersion) {
+    throw InputError(path + ": not a slosh6 tank checkpoint of this version (attribute " +
+                     formatTag + ")");
+  }
   int ranks = 1;
   MPI_Comm_size(comm, &ranks);
   const auto expect = [&](const char* name, double here, const std::string& what) {
@@ -109,6 +126,7 @@ void TankFlowSolver::writeCheckpoint(const std::string& path,
       view(times.get(), "snapshot_times", viewer.get());
     }
     const UniformGrid& g = grid();
+    writeAttribute(viewer.get(), formatTag, formatVersion);
     writeAttribute(viewer.get(), "time", time_);
     writeAttribute(viewer.get(), "total_steps", static_cast<double>(totalSteps_));
     writeAttribute(viewer.get(), "cells_x", g.n[0]);
@@ -116,6 +134,9 @@ void TankFlowSolver::writeCheckpoint(const std::string& path,
     writeAttribute(viewer.get(), "cells_z", g.n[2]);
     writeAttribute(viewer.get(), "cell_size", g.h);
     writeAttribute(viewer.get(), "ranks", domain_->size());
+    for (std::size_t d = 0; d < 3; ++d) {
+      writeAttribute(viewer.get(), ranksAlong[d], domain_->ranksPerAxis()[d]);
+    }
     writeAttribute(viewer.get(), "wall_layer_values", static_cast<double>(layerValues));
     writeAttribute(viewer.get(), "snapshots", static_cast<double>(snapshotTimes.size()));
     writeAttribute(viewer.get(), "has_previous_pressure", previous != nullptr ? 1.0 : 0.0);
@@ -129,6 +150,16 @@ std::vector<double> TankFlowSolver::readCheckpoint(const std::string& path) {
   checkCheckpoint(path, domain_->comm(), grid());
   ViewerHandle viewer;
   SLOSH6_PETSC(PetscViewerHDF5Open(domain_->comm(), path.c_str(), FILE_MODE_READ, viewer.out()));
+  // The wall layers and nothing else are stored in the ranks' order: the same cuts.
+  for (std::size_t d = 0; d < 3; ++d) {
+    const double there = readAttribute(viewer.get(), ranksAlong[d]);
+    if (there != domain_->ranksPerAxis()[d]) {
+      std::ostringstream message;
+      message << path << ": written on " << there << " ranks along axis " << d
+              << ", this run's decomposition has " << domain_->ranksPerAxis()[d];
+      throw InputError(message.str());
+    }
+  }
   std::vector<double> layers;
   if (wallLayers_) wallLayers_->appendState(layers);
   double layerValues = static_cast<double>(layers.size());

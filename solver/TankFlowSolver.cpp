@@ -197,7 +197,9 @@ TankFlowSolver::TankFlowSolver(MPI_Comm comm, const TankShape& shape, const Flui
                                 " m^3) does not fit the tank's volume on this grid (" +
                                 std::to_string(discreteVolume_) + " m^3)");
   }
-  if (surface.kind == InitialSurface::Kind::File) {
+  if (!surface.fieldsFrom.empty()) {
+    (void)FieldOutput::read(*domain_, surface.fieldsFrom, f);
+  } else if (surface.kind == InitialSurface::Kind::File) {
     (void)FieldOutput::read(*domain_, surface.file, f);
   } else {
     (void)initialiseLiquid(f, *domain_, shape, surface, liquidVolume);
@@ -225,6 +227,10 @@ void TankFlowSolver::updateProperties() {
     f.mu(i, j, k) = fluids_.viscosity(c);
   });
   computeFaceDensities(f.c, fluids_, faceDensityRegion(*domain_), f.rhoFace, f.weightFace);
+}
+
+double TankFlowSolver::preconditionerRebuildFactor() const {
+  return projection_->pressureSolver().rebuildFactor();
 }
 
 double TankFlowSolver::stableTimeStep() const {

@@ -99,6 +99,8 @@ class TankFlowSolver {
   /// Open volume of the embedded tank, sum of V_c h^3 (converges to the tank's volume).
   [[nodiscard]] double discreteTankVolume() const { return discreteVolume_; }
   [[nodiscard]] double stableTimeStep() const;
+  /// The pressure preconditioner's reuse factor in force (PressureSolver::rebuildFactor).
+  [[nodiscard]] double preconditionerRebuildFactor() const;
 
   /// Steps since t = 0, across restores and restarts (the VOF sweeps' order alternates
   /// with it); statistics().steps counts this solver's own.

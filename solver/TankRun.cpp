@@ -167,10 +167,7 @@ TankRunSummary runTank(const TankRunDeck& deck, MPI_Comm comm, const TankRunOpti
   const FluidPair fluids{deck.liquid.density, deck.liquid.viscosity, deck.gas.density,
                          deck.gas.viscosity, deck.liquid.surfaceTension};
   InitialSurface surface = initialSurface(deck.cfd, deck.shape, start.specificForce);
-  if (options.restart) {
-    surface.kind = InitialSurface::Kind::File;  // a checkpoint holds a snapshot's fields
-    surface.file = checkpoint;
-  }
+  if (options.restart) surface.fieldsFrom = checkpoint;  // it holds a snapshot's fields
   TankFlowSolver solver(comm, deck.shape, fluids, deck.liquidMass / deck.liquid.density,
                         cfdSettings(deck.cfd), surface, 0.0);
   std::vector<double> snapshotTimes;
@@ -180,6 +177,12 @@ TankRunSummary runTank(const TankRunDeck& deck, MPI_Comm comm, const TankRunOpti
     solver.initialisePressure(start);
   }
   const double startTime = solver.time();
+  if (startTime > deck.endTime * (1.0 + 1e-12)) {
+    std::ostringstream message;
+    message << checkpoint << ": written at t = " << startTime
+            << " s, past this deck's simulation.end_time = " << deck.endTime << " s";
+    throw InputError(message.str());
+  }
   const UniformGrid& g = solver.grid();
   TankRunSummary summary;
   summary.cells = g.cellCount();
@@ -193,28 +196,44 @@ TankRunSummary runTank(const TankRunDeck& deck, MPI_Comm comm, const TankRunOpti
     if (options.restart) {
       log << "restart from " << checkpoint << " at t = " << startTime << " s (step "
           << solver.totalSteps() << ")\n";
+      if (solver.preconditionerRebuildFactor() > 1.0) {
+        log << "note: the pressure preconditioner is reused across steps (factor "
+            << solver.preconditionerRebuildFactor()
+            << ") and is not in the checkpoint: the restart sets it up anew, so its steps "
+               "match the uninterrupted run's to the pressure tolerance, not bitwise\n";
+      }
     }
   }
   const std::string historyPath = options.outputDirectory + "/tank.h5";
   const TankKinematics first = tankMotion(deck.motion, startTime);
   std::unique_ptr<TankHistory> history;
   const std::array<double, 2> startElevation = wallElevations(solver);  // collective
-  if (rank == 0) {
+  if (rank == 0 && options.restart) {
+    // The earlier rows go into a new file, which replaces the old one once they are all on
+    // disk: a restart killed before its first flush leaves the old history as it was.
     EarlierRows earlier;
-    if (options.restart && std::filesystem::exists(historyPath)) {
-      earlier = TankHistory::readEarlier(historyPath, startTime + 1e-9 * deck.outputInterval);
-    }
-    history = std::make_unique<TankHistory>(historyPath, deck, solver);
-    if (options.restart) {
-      const double last = history->replay(earlier);
-      if (last < startTime - 1e-9 * deck.outputInterval) {
-        log << "warning: " << historyPath << " held rows up to t = " << last
-            << " s only; the rows up to the checkpoint's t = " << startTime
-            << " s went with the run that wrote it\n";
+    try {
+      if (std::filesystem::exists(historyPath)) {
+        earlier = TankHistory::readEarlier(historyPath, startTime + 1e-9 * deck.outputInterval);
       }
-    } else {
+    } catch (const std::exception& e) {
+      log << "warning: " << historyPath << " unreadable (" << e.what()
+          << "); the history starts again at the checkpoint\n";
+    }
+    const std::string replacement = historyPath + ".restart";
+    history = std::make_unique<TankHistory>(replacement, deck, solver);
+    const double last = history->replay(earlier);
+    if (last < startTime - 1e-9 * deck.outputInterval) {
+      log << "warning: " << historyPath << " held rows up to t = " << last
+          << " s only; the rows up to the checkpoint's t = " << startTime
+          << " s went with the run that wrote them\n";
       history->row(first, solver, 0.0, startElevation);
     }
+    history->flush();
+    std::filesystem::rename(replacement, historyPath);
+  } else if (rank == 0) {
+    history = std::make_unique<TankHistory>(historyPath, deck, solver);
+    history->row(first, solver, 0.0, startElevation);
   }
   std::unique_ptr<FieldOutput> fields;
   if (deck.fieldInterval > 0.0) {
@@ -223,7 +242,7 @@ TankRunSummary runTank(const TankRunDeck& deck, MPI_Comm comm, const TankRunOpti
   }
   const auto writeCheckpoint = [&] {
     if (history) history->flush();  // the history holds every row up to the checkpoint
-    solver.writeCheckpoint(checkpoint, fields ? fields->times() : std::vector<double>{});
+    solver.writeCheckpoint(checkpoint, fields ? fields->times() : snapshotTimes);
   };
   Progress progress(log, options.progressInPlace, deck.progressInterval, startTime, deck.endTime);
   const auto intervals = static_cast<long>(std::ceil(deck.endTime / deck.outputInterval - 1e-9));

@@ -6,7 +6,8 @@
 #   Bitwise, not to a tolerance: the same state gives the same operations; a piece of
 #   state left out shows as a difference (without the pressure history the wall moment
 #   differs by 3e-8 relative after 30 steps, without the wall layers similarly).
-#   A checkpoint that cannot continue the run (none, another grid) is bad input: exit 2.
+#   A checkpoint that cannot continue the run (none, not a checkpoint, another grid, a
+#   time past the deck's end) is bad input: exit 2.
 # usage: tank_restart.sh SLOSH6_BINARY DECK PYTHON MPIEXEC
 set -uo pipefail
 bin=$1 deck=$2 python=$3 mpiexec=$4
@@ -82,4 +83,14 @@ status=$?
 status=$?
 [ $status -eq 2 ] && grep -q "checkpoint.h5: written with cells along x 32" "$work/grid.log" ||
   fail "restart on another grid: exit $status, $(cat "$work/grid.log")"
+"$bin" tank "$deck" --set simulation.end_time=0.1 --output "$work/whole1" --restart \
+  2>"$work/past.log"
+status=$?
+[ $status -eq 2 ] && grep -q "past this deck's simulation.end_time" "$work/past.log" ||
+  fail "restart past the end time: exit $status, $(cat "$work/past.log")"
+mkdir -p "$work/junk" && echo junk >"$work/junk/checkpoint.h5"
+"$bin" tank "$deck" --set simulation.end_time=0.3 --output "$work/junk" --restart 2>"$work/junk.log"
+status=$?
+[ $status -eq 2 ] && grep -q "not a slosh6 tank checkpoint" "$work/junk.log" ||
+  fail "restart from a file that is no checkpoint: exit $status, $(cat "$work/junk.log")"
 echo "bad restarts refused with exit 2"
