@@ -93,8 +93,34 @@ void checkCheckpoint(const std::string& path, MPI_Comm comm, const UniformGrid& 
   expect("ranks", ranks, "ranks");
 }
 
+std::vector<std::string> changedParameters(const std::string& path, MPI_Comm comm,
+                                           const std::vector<CheckpointParameter>& parameters) {
+  ViewerHandle viewer;
+  SLOSH6_PETSC(PetscViewerHDF5Open(comm, path.c_str(), FILE_MODE_READ, viewer.out()));
+  std::vector<std::string> changed;
+  for (const CheckpointParameter& p : parameters) {
+    const std::string name = "deck_" + p.name;
+    PetscBool there = PETSC_FALSE;
+    SLOSH6_PETSC(PetscViewerHDF5HasAttribute(viewer.get(), "/", name.c_str(), &there));
+    const double was = there ? readAttribute(viewer.get(), name.c_str()) : 0.0;
+    if (!there || std::abs(was - p.value) > 1e-12 * std::max(std::abs(was), std::abs(p.value))) {
+      std::ostringstream line;
+      line << p.name << ": ";
+      if (there) {
+        line << was;
+      } else {
+        line << "(none)";
+      }
+      line << " -> " << p.value;
+      changed.push_back(line.str());
+    }
+  }
+  return changed;
+}
+
 void TankFlowSolver::writeCheckpoint(const std::string& path,
-                                     const std::vector<double>& snapshotTimes) const {
+                                     const std::vector<double>& snapshotTimes,
+                                     const std::vector<CheckpointParameter>& parameters) const {
   const std::string partial = path + ".tmp";
   {
     ViewerHandle viewer;
@@ -127,6 +153,9 @@ void TankFlowSolver::writeCheckpoint(const std::string& path,
     }
     const UniformGrid& g = grid();
     writeAttribute(viewer.get(), formatTag, formatVersion);
+    for (const CheckpointParameter& p : parameters) {
+      writeAttribute(viewer.get(), ("deck_" + p.name).c_str(), p.value);
+    }
     writeAttribute(viewer.get(), "time", time_);
     writeAttribute(viewer.get(), "total_steps", static_cast<double>(totalSteps_));
     writeAttribute(viewer.get(), "cells_x", g.n[0]);

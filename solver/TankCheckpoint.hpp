@@ -16,18 +16,31 @@
  *                                        the ranks' order: read back on the same rank count
  *   snapshot_times                       times of the field snapshots written so far
  * Attributes on "/": time, total_steps (the VOF sweeps alternate with the step's parity),
- * cells_x, cells_y, cells_z, cell_size, ranks, snapshots, has_previous_pressure.
+ * cells_x, cells_y, cells_z, cell_size, ranks, snapshots, has_previous_pressure, and
+ * deck_NAME for the run's physical parameters (compared on restart: a warning per change).
  * What the next step recomputes (densities, curvature, wetting ghosts, integrals) is not
  * stored. The file is written as PATH.tmp and renamed, so a kill while writing leaves the
  * previous checkpoint intact.
  */
 #include <string>
+#include <vector>
 
 #include <mpi.h>
 
 #include "UniformGrid.hpp"
 
 namespace slosh6 {
+
+/// A parameter of the run stored with its checkpoint (attribute deck_NAME).
+struct CheckpointParameter {
+  std::string name;
+  double value = 0.0;
+};
+
+/// The parameters whose value in the checkpoint differs from `parameters` (or is not
+/// there), as "name: checkpoint -> this run" (collective).
+[[nodiscard]] std::vector<std::string> changedParameters(
+    const std::string& path, MPI_Comm comm, const std::vector<CheckpointParameter>& parameters);
 
 /// Throws InputError naming `path` unless its checkpoint was written on `grid` by as many
 /// ranks as `comm` has (collective).

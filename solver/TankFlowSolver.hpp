@@ -27,6 +27,7 @@
 #include "FlowFields.hpp"
 #include "FluidModel.hpp"
 #include "InitialCondition.hpp"
+#include "TankCheckpoint.hpp"
 #include "TankIntegrals.hpp"
 #include "geometry/TankShape.hpp"
 
@@ -111,8 +112,10 @@ class TankFlowSolver {
   void restore(std::span<const double> saved);
 
   /// Everything the next step depends on, written collectively to an HDF5 file, with the
-  /// times of the field snapshots written so far (TankCheckpoint.hpp).
-  void writeCheckpoint(const std::string& path, const std::vector<double>& snapshotTimes) const;
+  /// times of the field snapshots written so far and the run's parameters to compare on
+  /// restart (TankCheckpoint.hpp).
+  void writeCheckpoint(const std::string& path, const std::vector<double>& snapshotTimes,
+                       const std::vector<CheckpointParameter>& parameters = {}) const;
   /// Read a checkpoint written on the same grid and rank count; returns its snapshot times.
   /// Throws InputError naming the file and the mismatch otherwise (or if there is none).
   std::vector<double> readCheckpoint(const std::string& path);

@@ -138,6 +138,35 @@ void writeSummary(const std::string& path, const TankRunDeck& deck, const TankFl
       << "},\n  \"peak_bytes_per_cell\": " << s.peakBytesPerCell << "\n}\n";
 }
 
+/// The deck's physical parameters, stored with a checkpoint so that a restart with other
+/// physics is noticed (the grid and rank count are checked as errors; the end time and
+/// output cadence may change).
+std::vector<CheckpointParameter> physicalParameters(const TankRunDeck& d) {
+  const TankMotionDeck& m = d.motion;
+  return {{"liquid_density", d.liquid.density},
+          {"liquid_viscosity", d.liquid.viscosity},
+          {"surface_tension", d.liquid.surfaceTension},
+          {"gas_density", d.gas.density},
+          {"gas_viscosity", d.gas.viscosity},
+          {"liquid_mass", d.liquidMass},
+          {"contact_angle", d.cfd.contactAngle},
+          {"courant", d.cfd.courant},
+          {"max_time_step", d.cfd.maxTimeStep},
+          {"pressure_tolerance", d.cfd.pressureTolerance},
+          {"specific_force_x", m.specificForce.x()},
+          {"specific_force_y", m.specificForce.y()},
+          {"specific_force_z", m.specificForce.z()},
+          {"motion_axis_x", m.axis.x()},
+          {"motion_axis_y", m.axis.y()},
+          {"motion_axis_z", m.axis.z()},
+          {"motion_amplitude", m.amplitude},
+          {"motion_frequency", m.frequency},
+          {"motion_rate", m.rate},
+          {"motion_ramp_time", m.rampTime},
+          {"motion_delta_v", m.deltaV},
+          {"motion_duration", m.duration}};
+}
+
 std::string checkFlow(const TankFlowSolver& s) {
   const TankIntegrals& q = s.integrals();
   if (!q.loads.force.allFinite() || !q.loads.moment.allFinite() ||
@@ -196,6 +225,10 @@ TankRunSummary runTank(const TankRunDeck& deck, MPI_Comm comm, const TankRunOpti
     if (options.restart) {
       log << "restart from " << checkpoint << " at t = " << startTime << " s (step "
           << solver.totalSteps() << ")\n";
+      for (const std::string& change :
+           changedParameters(checkpoint, MPI_COMM_SELF, physicalParameters(deck))) {
+        log << "warning: this deck changes what the checkpointed run had: " << change << "\n";
+      }
       if (solver.preconditionerRebuildFactor() > 1.0) {
         log << "note: the pressure preconditioner is reused across steps (factor "
             << solver.preconditionerRebuildFactor()
@@ -242,7 +275,8 @@ TankRunSummary runTank(const TankRunDeck& deck, MPI_Comm comm, const TankRunOpti
   }
   const auto writeCheckpoint = [&] {
     if (history) history->flush();  // the history holds every row up to the checkpoint
-    solver.writeCheckpoint(checkpoint, fields ? fields->times() : snapshotTimes);
+    solver.writeCheckpoint(checkpoint, fields ? fields->times() : snapshotTimes,
+                           physicalParameters(deck));
   };
   Progress progress(log, options.progressInPlace, deck.progressInterval, startTime, deck.endTime);
   const auto intervals = static_cast<long>(std::ceil(deck.endTime / deck.outputInterval - 1e-9));
