@@ -7,7 +7,7 @@
 #   state left out shows as a difference (without the pressure history the wall moment
 #   differs by 3e-8 relative after 30 steps, without the wall layers similarly).
 #   A checkpoint that cannot continue the run (none, not a checkpoint, another grid, a
-#   time past the deck's end) is bad input: exit 2.
+#   time past the deck's end) is bad input: exit 2; other physics gets a warning.
 # usage: tank_restart.sh SLOSH6_BINARY DECK PYTHON MPIEXEC
 set -uo pipefail
 bin=$1 deck=$2 python=$3 mpiexec=$4
@@ -94,3 +94,10 @@ status=$?
 [ $status -eq 2 ] && grep -q "not a slosh6 tank checkpoint" "$work/junk.log" ||
   fail "restart from a file that is no checkpoint: exit $status, $(cat "$work/junk.log")"
 echo "bad restarts refused with exit 2"
+
+# Other physics than the checkpointed run's: a warning naming the parameter, then the run.
+"$bin" tank "$deck" --set simulation.end_time=0.6 --set tank.liquid.density=900 \
+  --output "$work/whole1" --restart 2>"$work/changed.log" || fail "restart with a changed deck"
+grep -q "warning: .*liquid_density: 1000 -> 900" "$work/changed.log" ||
+  fail "no warning for the changed density: $(cat "$work/changed.log")"
+echo "changed physics named in a warning"
