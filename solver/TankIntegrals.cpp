@@ -65,11 +65,6 @@ struct CellReader {
 
 }  // namespace
 
-Vec3 cellPressureGradient(const FlowFields& f, double h, int i, int j, int k) {
-  const CellReader r(f);
-  return r.pressureGradient(r.box.linearIndex(i, j, k), h);
-}
-
 TankIntegrals integrateTank(const FlowFields& f, const UniformGrid& grid, const IndexBox& owned,
                             const FluidPair& fluids, MPI_Comm comm, const WallLoads* layerShear) {
   const double h = grid.h;

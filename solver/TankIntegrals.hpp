@@ -45,7 +45,4 @@ struct TankIntegrals {
                                           const IndexBox& owned, const FluidPair& fluids,
                                           MPI_Comm comm, const WallLoads* layerShear = nullptr);
 
-/// Pressure gradient at a cell centre: per direction the mean over the open faces.
-[[nodiscard]] Vec3 cellPressureGradient(const FlowFields& fields, double h, int i, int j, int k);
-
 }  // namespace slosh6

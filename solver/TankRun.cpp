@@ -167,6 +167,42 @@ std::vector<CheckpointParameter> physicalParameters(const TankRunDeck& d) {
           {"motion_duration", m.duration}};
 }
 
+/// Times within this fraction of an output interval are the same output time (the
+/// intervals' ends are sums of sub-steps, exact to round-off).
+constexpr double intervalRoundOff = 1e-9;
+
+/// A restarted run's history: the earlier run's rows up to the checkpoint's time, written
+/// to a new file that replaces the old one once they are all on disk (a restart killed
+/// before its first flush leaves the old history as it was), then this run's.
+std::unique_ptr<TankHistory> continueHistory(const std::string& path, const TankRunDeck& deck,
+                                             const TankFlowSolver& solver,
+                                             const TankKinematics& start,
+                                             const std::array<double, 2>& elevation,
+                                             std::ostream& log) {
+  const double tolerance = intervalRoundOff * deck.outputInterval;
+  EarlierRows earlier;
+  try {
+    if (std::filesystem::exists(path)) {
+      earlier = TankHistory::readEarlier(path, start.time + tolerance);
+    }
+  } catch (const std::exception& e) {
+    log << "warning: " << path << " unreadable (" << e.what()
+        << "); the history starts again at the checkpoint\n";
+  }
+  const std::string replacement = path + ".restart";
+  auto history = std::make_unique<TankHistory>(replacement, deck, solver);
+  const double last = history->replay(earlier);
+  if (last < start.time - tolerance) {
+    log << "warning: " << path << " held rows up to t = " << last
+        << " s only; the rows up to the checkpoint's t = " << start.time
+        << " s went with the run that wrote them\n";
+    history->row(start, solver, 0.0, elevation);
+  }
+  history->flush();
+  std::filesystem::rename(replacement, path);
+  return history;
+}
+
 std::string checkFlow(const TankFlowSolver& s) {
   const TankIntegrals& q = s.integrals();
   if (!q.loads.force.allFinite() || !q.loads.moment.allFinite() ||
@@ -241,32 +277,11 @@ TankRunSummary runTank(const TankRunDeck& deck, MPI_Comm comm, const TankRunOpti
   const TankKinematics first = tankMotion(deck.motion, startTime);
   std::unique_ptr<TankHistory> history;
   const std::array<double, 2> startElevation = wallElevations(solver);  // collective
-  if (rank == 0 && options.restart) {
-    // The earlier rows go into a new file, which replaces the old one once they are all on
-    // disk: a restart killed before its first flush leaves the old history as it was.
-    EarlierRows earlier;
-    try {
-      if (std::filesystem::exists(historyPath)) {
-        earlier = TankHistory::readEarlier(historyPath, startTime + 1e-9 * deck.outputInterval);
-      }
-    } catch (const std::exception& e) {
-      log << "warning: " << historyPath << " unreadable (" << e.what()
-          << "); the history starts again at the checkpoint\n";
-    }
-    const std::string replacement = historyPath + ".restart";
-    history = std::make_unique<TankHistory>(replacement, deck, solver);
-    const double last = history->replay(earlier);
-    if (last < startTime - 1e-9 * deck.outputInterval) {
-      log << "warning: " << historyPath << " held rows up to t = " << last
-          << " s only; the rows up to the checkpoint's t = " << startTime
-          << " s went with the run that wrote them\n";
-      history->row(first, solver, 0.0, startElevation);
-    }
-    history->flush();
-    std::filesystem::rename(replacement, historyPath);
-  } else if (rank == 0) {
-    history = std::make_unique<TankHistory>(historyPath, deck, solver);
-    history->row(first, solver, 0.0, startElevation);
+  if (rank == 0) {
+    history = options.restart
+                  ? continueHistory(historyPath, deck, solver, first, startElevation, log)
+                  : std::make_unique<TankHistory>(historyPath, deck, solver);
+    if (!options.restart) history->row(first, solver, 0.0, startElevation);
   }
   std::unique_ptr<FieldOutput> fields;
   if (deck.fieldInterval > 0.0) {
@@ -279,12 +294,14 @@ TankRunSummary runTank(const TankRunDeck& deck, MPI_Comm comm, const TankRunOpti
                            physicalParameters(deck));
   };
   Progress progress(log, options.progressInPlace, deck.progressInterval, startTime, deck.endTime);
-  const auto intervals = static_cast<long>(std::ceil(deck.endTime / deck.outputInterval - 1e-9));
+  const auto intervals =
+      static_cast<long>(std::ceil(deck.endTime / deck.outputInterval - intervalRoundOff));
   const long fieldEvery = deck.fieldInterval > 0.0
                               ? std::max(1L, std::lround(deck.fieldInterval / deck.outputInterval))
                               : 0;
   // The intervals already done: those ending at or before the start (a restart's time).
-  const long done = static_cast<long>(std::floor(startTime / deck.outputInterval + 1e-9));
+  const long done =
+      static_cast<long>(std::floor(startTime / deck.outputInterval + intervalRoundOff));
   double lastCheckpoint = MPI_Wtime();
   TankKinematics begin = first;
   for (long n = done + 1; n <= intervals; ++n) {
