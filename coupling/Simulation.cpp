@@ -329,7 +329,15 @@ RunSummary Simulation::run(const RunOptions& options) {
       summary.stoppedBySignal = !last;
       break;
     }
-    system_->step(t, dt, x, prop.loads);
+    try {
+      system_->step(t, dt, x, prop.loads);  // a CFD tank's flow can diverge inside it
+    } catch (const DivergenceError& e) {
+      writer.flush();
+      progress.finish();
+      throw DivergenceError("diverged in step " + std::to_string(n) +
+                            " (from t = " + std::to_string(t) + " s): " + e.what() +
+                            " (history written to " + summary.historyPath + ")");
+    }
     for (std::size_t k = 0; k < system_->tankCount(); ++k) {
       if (prop.tankDraw[k] == 0.0) continue;
       FluidModel& model = system_->model(k);

@@ -16,6 +16,7 @@ target_link_libraries(slosh6_solver PUBLIC slosh6_core PkgConfig::PETSC MPI::MPI
 
 # ... and the flow solver composed from them.
 add_library(slosh6_flow STATIC
+  CollectiveFailure.cpp
   FaceDensity.cpp
   Projection.cpp
   MomentumPredictor.cpp

@@ -1,13 +1,16 @@
 #include "PressureSolver.hpp"
 
 #include <algorithm>
+#include <iomanip>
 #include <iterator>
 #include <limits>
 #include <memory>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include "FlowFields.hpp"
+#include "core/Errors.hpp"
 
 namespace slosh6 {
 namespace {
@@ -514,9 +517,13 @@ void PressureSolver::attachCoarseNullSpace() {
   }
 }
 
-bool PressureSolver::nearRoundOff(double residual) const {
+bool PressureSolver::nearRoundOff(KSPConvergedReason reason, double residual) const {
   // CG stopped by a breakdown (an "indefinite" preconditioner from round-off) when the
-  // residual had already come within a factor of the requested reduction: accepted.
+  // residual had already come within a factor of the requested reduction: accepted. Any
+  // other stop (the iteration limit, a growing residual) is a failed solve.
+  const bool breakdown = reason == KSP_DIVERGED_INDEFINITE_PC || reason == KSP_DIVERGED_BREAKDOWN ||
+                         reason == KSP_DIVERGED_INDEFINITE_MAT;
+  if (!breakdown) return false;
   constexpr double slack = 1e3;
   PetscReal rtol = 0.0, norm = 0.0;
   SLOSH6_PETSC(KSPGetTolerances(ksp_.get(), &rtol, nullptr, nullptr, nullptr));
@@ -561,10 +568,13 @@ PressureSolveStats PressureSolver::solve(const std::array<GhostedField, 3>& beta
   SLOSH6_PETSC(KSPGetIterationNumber(ksp_.get(), &its));
   PetscReal residual = 0.0;
   SLOSH6_PETSC(KSPGetResidualNorm(ksp_.get(), &residual));
-  if (reason < 0 && !nearRoundOff(residual)) {
-    throw PetscFailure("pressure solve did not converge (KSP reason " +
-                       std::to_string(static_cast<int>(reason)) + " after " + std::to_string(its) +
-                       " iterations, residual " + std::to_string(residual) + ")");
+  if (reason < 0 && !nearRoundOff(reason, residual)) {
+    // Collective (every rank has the same reason): the flow's state, or a solver option,
+    // leaves the step without a pressure.
+    std::ostringstream why;
+    why << "pressure solve did not converge (" << KSPConvergedReasons[reason] << " after " << its
+        << " iterations, residual " << std::setprecision(3) << residual << ")";
+    throw DivergenceError(why.str());
   }
   p.fromGlobal(solution_.get());
   p.updateGhosts();

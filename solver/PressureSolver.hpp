@@ -108,7 +108,7 @@ class PressureSolver {
   void attachCoarseNullSpace();
   void readCorrectionScale();
   void scaleCoarseOperators();
-  [[nodiscard]] bool nearRoundOff(double residual) const;
+  [[nodiscard]] bool nearRoundOff(KSPConvergedReason reason, double residual) const;
 
   const TankDomain& domain_;
   const GhostedField& openVolume_;

@@ -36,6 +36,41 @@ double readAttribute(PetscViewer viewer, const char* name) {
   return value;
 }
 
+void writeTextAttribute(PetscViewer viewer, const char* name, const std::string& value) {
+  SLOSH6_PETSC(PetscViewerHDF5WriteAttribute(viewer, "/", name, PETSC_STRING, value.c_str()));
+}
+
+std::string readTextAttribute(PetscViewer viewer, const char* name) {
+  char* value = nullptr;  // allocated by PETSc
+  SLOSH6_PETSC(PetscViewerHDF5ReadAttribute(viewer, "/", name, PETSC_STRING, nullptr, &value));
+  std::string text(value);
+  SLOSH6_PETSC(PetscFree(value));
+  return text;
+}
+
+/// The parameter's value in the checkpoint differs from p's (or is not there).
+bool differs(PetscViewer viewer, const CheckpointParameter& p, bool absentDiffers,
+             std::ostringstream& line) {
+  const std::string name = "deck_" + p.name;
+  PetscBool there = PETSC_FALSE;
+  SLOSH6_PETSC(PetscViewerHDF5HasAttribute(viewer, "/", name.c_str(), &there));
+  if (!there && !absentDiffers) return false;
+  line << p.name << ": ";
+  if (!p.choice.empty()) {
+    const std::string was = there ? readTextAttribute(viewer, name.c_str()) : "(none)";
+    line << was << " -> " << p.choice;
+    return was != p.choice;
+  }
+  const double was = there ? readAttribute(viewer, name.c_str()) : 0.0;
+  if (there) {
+    line << was;
+  } else {
+    line << "(none)";
+  }
+  line << " -> " << p.value;
+  return !there || std::abs(was - p.value) > 1e-12 * std::max(std::abs(was), std::abs(p.value));
+}
+
 void view(Vec v, const char* name, PetscViewer viewer) {
   SLOSH6_PETSC(PetscObjectSetName(reinterpret_cast<PetscObject>(v), name));
   SLOSH6_PETSC(VecView(v, viewer));
@@ -94,26 +129,14 @@ void checkCheckpoint(const std::string& path, MPI_Comm comm, const UniformGrid& 
 }
 
 std::vector<std::string> changedParameters(const std::string& path, MPI_Comm comm,
-                                           const std::vector<CheckpointParameter>& parameters) {
+                                           const std::vector<CheckpointParameter>& parameters,
+                                           bool absentDiffers) {
   ViewerHandle viewer;
   SLOSH6_PETSC(PetscViewerHDF5Open(comm, path.c_str(), FILE_MODE_READ, viewer.out()));
   std::vector<std::string> changed;
   for (const CheckpointParameter& p : parameters) {
-    const std::string name = "deck_" + p.name;
-    PetscBool there = PETSC_FALSE;
-    SLOSH6_PETSC(PetscViewerHDF5HasAttribute(viewer.get(), "/", name.c_str(), &there));
-    const double was = there ? readAttribute(viewer.get(), name.c_str()) : 0.0;
-    if (!there || std::abs(was - p.value) > 1e-12 * std::max(std::abs(was), std::abs(p.value))) {
-      std::ostringstream line;
-      line << p.name << ": ";
-      if (there) {
-        line << was;
-      } else {
-        line << "(none)";
-      }
-      line << " -> " << p.value;
-      changed.push_back(line.str());
-    }
+    std::ostringstream line;
+    if (differs(viewer.get(), p, absentDiffers, line)) changed.push_back(line.str());
   }
   return changed;
 }
@@ -154,7 +177,12 @@ void TankFlowSolver::writeCheckpoint(const std::string& path,
     const UniformGrid& g = grid();
     writeAttribute(viewer.get(), formatTag, formatVersion);
     for (const CheckpointParameter& p : parameters) {
-      writeAttribute(viewer.get(), ("deck_" + p.name).c_str(), p.value);
+      const std::string name = "deck_" + p.name;
+      if (p.choice.empty()) {
+        writeAttribute(viewer.get(), name.c_str(), p.value);
+      } else {
+        writeTextAttribute(viewer.get(), name.c_str(), p.choice);
+      }
     }
     writeAttribute(viewer.get(), "time", time_);
     writeAttribute(viewer.get(), "total_steps", static_cast<double>(totalSteps_));

@@ -23,6 +23,7 @@
  * previous checkpoint intact.
  */
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <mpi.h>
@@ -31,16 +32,23 @@
 
 namespace slosh6 {
 
-/// A parameter of the run stored with its checkpoint (attribute deck_NAME).
+/// A parameter of the run stored with its checkpoint (attribute deck_NAME): a number, or
+/// a choice (the motion's type, the tank's shape) when `choice` is not empty.
 struct CheckpointParameter {
+  CheckpointParameter(std::string parameter, double number)
+      : name(std::move(parameter)), value(number) {}
+  CheckpointParameter(std::string parameter, std::string chosen)
+      : name(std::move(parameter)), choice(std::move(chosen)) {}
   std::string name;
   double value = 0.0;
+  std::string choice;
 };
 
-/// The parameters whose value in the checkpoint differs from `parameters` (or is not
-/// there), as "name: checkpoint -> this run" (collective).
+/// The parameters whose value in the checkpoint differs from `parameters` (or, with
+/// absentDiffers, is not there), as "name: checkpoint -> this run" (collective).
 [[nodiscard]] std::vector<std::string> changedParameters(
-    const std::string& path, MPI_Comm comm, const std::vector<CheckpointParameter>& parameters);
+    const std::string& path, MPI_Comm comm, const std::vector<CheckpointParameter>& parameters,
+    bool absentDiffers = true);
 
 /// Throws InputError naming `path` unless its checkpoint was written on `grid` by as many
 /// ranks as `comm` has (collective).

@@ -5,6 +5,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "CollectiveFailure.hpp"
 #include "EmbeddedGeometry.hpp"
 #include "FaceDensity.hpp"
 #include "FieldOutput.hpp"
@@ -257,10 +258,14 @@ void TankFlowSolver::step(const TankKinematics& middle, double dt) {
   stats_.curvatureFailures += k.failed;
   t0 = MPI_Wtime();
   stats_.secondsCurvature += t0 - t1;
-  predictMomentum(f, grid(), owned,
-                  {middle, dt, fluids_.surfaceTension, densityBefore_.get(), wallLayers_.get(),
-                   predictorScratch_.get()},
-                  *uStar_);
+  // The predictor finds an emptied control volume on the rank that owns it; no ghost
+  // exchange inside it, so every rank reaches the reduction that tells the others.
+  divergesTogether(domain_->comm(), [&] {
+    predictMomentum(f, grid(), owned,
+                    {middle, dt, fluids_.surfaceTension, densityBefore_.get(), wallLayers_.get(),
+                     predictorScratch_.get()},
+                    *uStar_);
+  });
   t1 = MPI_Wtime();
   stats_.secondsMomentum += t1 - t0;
   const ProjectionResult p = projection_->project(f, *uStar_, dt);
@@ -286,7 +291,9 @@ void TankFlowSolver::initialisePressure(const TankKinematics& start) {
   (void)curvature::field(f.c.view(), {}, f.kappa.view(), owned, grid().h);
   f.kappa.updateGhosts();
   const double dt = stableTimeStep();
-  predictMomentum(f, grid(), owned, {start, dt, fluids_.surfaceTension}, *uStar_);
+  divergesTogether(domain_->comm(), [&] {
+    predictMomentum(f, grid(), owned, {start, dt, fluids_.surfaceTension}, *uStar_);
+  });
   (void)projection_->project(f, *uStar_, dt);
   projection_->forgetHistory();
   for (GhostedField& u : f.u) u.fill(0.0);

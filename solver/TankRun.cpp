@@ -164,7 +164,38 @@ std::vector<CheckpointParameter> physicalParameters(const TankRunDeck& d) {
           {"motion_rate", m.rate},
           {"motion_ramp_time", m.rampTime},
           {"motion_delta_v", m.deltaV},
-          {"motion_duration", m.duration}};
+          {"motion_duration", m.duration},
+          {"motion_type", m.type}};
+}
+
+/// The tank's shape and size: a checkpoint of another tank does not continue on this one,
+/// even where both give the same grid.
+std::vector<CheckpointParameter> shapeParameters(const TankShape& shape) {
+  return {{"tank_shape", shape.name()},
+          {"tank_radius", shape.radius()},
+          {"tank_cylinder_length", shape.cylinderLength()},
+          {"tank_size_x", shape.boxSize().x()},
+          {"tank_size_y", shape.boxSize().y()},
+          {"tank_size_z", shape.boxSize().z()}};
+}
+
+/// Every parameter a checkpoint records.
+std::vector<CheckpointParameter> checkpointParameters(const TankRunDeck& deck) {
+  std::vector<CheckpointParameter> all = physicalParameters(deck);
+  for (CheckpointParameter& p : shapeParameters(deck.shape)) all.push_back(std::move(p));
+  return all;
+}
+
+/// Throws InputError unless the checkpoint was written for this deck's tank (collective;
+/// a checkpoint that does not record the shape is taken as written for it).
+void checkSameTank(const std::string& checkpoint, MPI_Comm comm, const TankShape& shape) {
+  const std::vector<std::string> changes =
+      changedParameters(checkpoint, comm, shapeParameters(shape), false);
+  if (changes.empty()) return;
+  std::string list;
+  for (const std::string& c : changes) list += (list.empty() ? "" : "; ") + c;
+  throw InputError(checkpoint + ": written for another tank (" + list +
+                   "): a restart continues the tank of its checkpoint");
 }
 
 /// Times within this fraction of an output interval are the same output time (the
@@ -227,6 +258,7 @@ TankRunSummary runTank(const TankRunDeck& deck, MPI_Comm comm, const TankRunOpti
   // Before the solver is built: a checkpoint of another grid or rank count is bad input.
   if (options.restart) {
     checkCheckpoint(checkpoint, comm, solverGrid(deck.shape, cfdSettings(deck.cfd)));
+    checkSameTank(checkpoint, comm, deck.shape);
   }
   const TankKinematics start = tankMotion(deck.motion, 0.0);
   const FluidPair fluids{deck.liquid.density, deck.liquid.viscosity, deck.gas.density,
@@ -239,7 +271,12 @@ TankRunSummary runTank(const TankRunDeck& deck, MPI_Comm comm, const TankRunOpti
   if (options.restart) {
     snapshotTimes = solver.readCheckpoint(checkpoint);
   } else {
-    solver.initialisePressure(start);
+    try {
+      solver.initialisePressure(start);
+    } catch (const DivergenceError& e) {  // before any output: nothing to write yet
+      throw DivergenceError(std::string("diverged in the pressure at rest at t = 0 s: ") +
+                            e.what());
+    }
   }
   const double startTime = solver.time();
   if (startTime > deck.endTime * (1.0 + 1e-12)) {
@@ -291,7 +328,17 @@ TankRunSummary runTank(const TankRunDeck& deck, MPI_Comm comm, const TankRunOpti
   const auto writeCheckpoint = [&] {
     if (history) history->flush();  // the history holds every row up to the checkpoint
     solver.writeCheckpoint(checkpoint, fields ? fields->times() : snapshotTimes,
-                           physicalParameters(deck));
+                           checkpointParameters(deck));
+  };
+  // What a diverged run has, for the diagnosis: the history, and the fields as the last
+  // snapshot (no checkpoint: the one before stays the state to restart from). Collective.
+  const auto diverged = [&](const std::string& message, double time) {
+    if (history) history->flush();
+    const bool written = fields && !fields->times().empty() && fields->times().back() >= time;
+    if (fields && !written) fields->write(solver.fields(), time);
+    return DivergenceError(message + (fields ? " (its fields are the last snapshot in " +
+                                                   options.outputDirectory + "/fields.xdmf)"
+                                             : ""));
   };
   Progress progress(log, options.progressInPlace, deck.progressInterval, startTime, deck.endTime);
   const auto intervals =
@@ -309,7 +356,14 @@ TankRunSummary runTank(const TankRunDeck& deck, MPI_Comm comm, const TankRunOpti
         deck.motion, std::min(static_cast<double>(n) * deck.outputInterval, deck.endTime));
     const long stepsBefore = solver.statistics().steps;
     const long itsBefore = solver.statistics().poissonIterations;
-    solver.advance(begin, end);
+    try {
+      solver.advance(begin, end);
+    } catch (const DivergenceError& e) {  // collective: every rank is here
+      throw diverged(std::string("diverged in fluid step ") +
+                         std::to_string(solver.totalSteps() + 1) +
+                         " (from t = " + std::to_string(solver.time()) + " s): " + e.what(),
+                     solver.time());
+    }
     const long steps = solver.statistics().steps - stepsBefore;
     const double meanIts =
         steps > 0 ? static_cast<double>(solver.statistics().poissonIterations - itsBefore) /
@@ -323,15 +377,9 @@ TankRunSummary runTank(const TankRunDeck& deck, MPI_Comm comm, const TankRunOpti
     summary.outputSeconds += MPI_Wtime() - outputStart;
     const std::string why = checkFlow(solver);
     if (!why.empty()) {
-      // What the run has, for the diagnosis: the history, and the diverged fields as the
-      // last snapshot (no checkpoint: the one before stays the state to restart from).
-      if (history) history->flush();
-      if (fields && !snapshot) fields->write(solver.fields(), end.time);
-      throw DivergenceError("diverged at fluid step " + std::to_string(solver.totalSteps()) +
-                            ", t = " + std::to_string(end.time) + " s: " + why +
-                            (fields ? " (its fields are the last snapshot in " +
-                                          options.outputDirectory + "/fields.xdmf)"
-                                    : ""));
+      throw diverged("diverged at fluid step " + std::to_string(solver.totalSteps()) +
+                         ", t = " + std::to_string(end.time) + " s: " + why,
+                     end.time);
     }
     if (rank == 0) progress.update(end.time);
     // One reduction for both decisions, so that every rank takes them alike.

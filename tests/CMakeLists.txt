@@ -58,6 +58,7 @@ add_executable(slosh6_mpi_tests
   mpi/TestTankValidation.cpp
   mpi/TestWallWetting.cpp
   mpi/TestMomentumTransport.cpp
+  mpi/TestCollectiveFailure.cpp
 )
 target_link_libraries(slosh6_mpi_tests PRIVATE slosh6_flow GTest::gtest slosh6_warnings)
 set(SLOSH6_MPI_ENV "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
@@ -89,4 +90,10 @@ add_test(NAME tank_checkpoint_restart
                  ${PROJECT_SOURCE_DIR}/input/tank/slosh_box.yaml ${SLOSH6_PYTHON}
                  ${MPIEXEC_EXECUTABLE})
 set_tests_properties(tank_checkpoint_restart PROPERTIES LABELS "mpi;io" TIMEOUT 300
+                     ENVIRONMENT "${SLOSH6_MPI_ENV}")
+add_test(NAME tank_divergence_keeps_its_state
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/tank_divergence.sh $<TARGET_FILE:slosh6>
+                 ${PROJECT_SOURCE_DIR}/input/tank/slosh_box.yaml ${SLOSH6_PYTHON}
+                 ${MPIEXEC_EXECUTABLE})
+set_tests_properties(tank_divergence_keeps_its_state PROPERTIES LABELS "mpi;io" TIMEOUT 120
                      ENVIRONMENT "${SLOSH6_MPI_ENV}")

@@ -6,6 +6,8 @@
 
 #include <cmath>
 #include <functional>
+#include <stdexcept>
+#include <vector>
 
 #include "TankFlowSolver.hpp"
 #include "core/Constants.hpp"
@@ -152,6 +154,51 @@ TEST(TankFlow, WallLoadsIndependentOfRankCount) {
   }
   MPI_Bcast(&difference, 1, MPI_DOUBLE, 0, MPI_COMM_WORLD);
   EXPECT_LT(difference, 1e-8);
+}
+
+// save() then restore() puts the solver back where it was (the implicit coupling's
+// iterations redo an interval from the saved state): the time and the step count (the VOF
+// sweeps' order follows its parity) exactly, the liquid volume to round-off, and the
+// interval redone gives the same wall loads to what the pressure tolerance (1e-7) lets
+// through: the restore drops the pressure extrapolation's history, so the first redone
+// solves start from another guess (measured 8e-13 relative in the force, 3e-12 in the
+// moment after 20 steps, on 1 and 2 ranks; bound 1e-8 as for the rank count). A state
+// left out shows far above it: restored with the other sweep order the moment differs by
+// 3e-5 (and the step count by one), without the wall layers' state by 9e-4, without the
+// pressure by 20 (the redone interval then takes twice the steps).
+TEST(TankFlow, RestoreRedoesAnIntervalAlike) {
+  CfdSettings cfg;
+  cfg.cellSize = 1.0 / 16.0;
+  cfg.maxTimeStep = 0.005;
+  InitialSurface flat;
+  flat.specificForce = Vec3(0.0, 0.0, 9.81);
+  flat.perturbation = 0.02;
+  flat.xMin = -0.5;
+  flat.xLength = 1.0;
+  const auto motion = [](double t) { return still(Vec3(0.5 * std::sin(4.0 * t), 0.0, 9.81), t); };
+  TankFlowSolver s(MPI_COMM_WORLD, TankShape::box(Vec3(1.0, 0.5, 1.0)), waterAir, 0.25, cfg, flat,
+                   0.0);
+  run(s, motion, 0.1, 0.05);
+  const std::vector<double> saved = s.save();
+  const double savedTime = s.time();
+  const long savedSteps = s.totalSteps();
+  const double savedVolume = s.integrals().liquidVolume;
+  s.advance(motion(0.1), motion(0.2));
+  const TankIntegrals first = s.integrals();
+  ASSERT_GT(s.totalSteps(), savedSteps);
+  s.restore(saved);
+  EXPECT_EQ(s.time(), savedTime);
+  EXPECT_EQ(s.totalSteps(), savedSteps);
+  EXPECT_NEAR(s.integrals().liquidVolume, savedVolume, 1e-14 * savedVolume);
+  s.advance(motion(0.1), motion(0.2));
+  const TankIntegrals again = s.integrals();
+  EXPECT_LT((again.loads.force - first.loads.force).norm(), 1e-8 * first.loads.force.norm());
+  EXPECT_LT((again.loads.moment - first.loads.moment).norm(), 1e-8 * first.loads.moment.norm());
+  EXPECT_GT(first.kineticEnergy, 0.0);  // it moved: the interval redone is not a rest state
+  // A state of another length (another grid or decomposition) is refused.
+  std::vector<double> wrong = saved;
+  wrong.pop_back();
+  EXPECT_THROW(s.restore(wrong), std::invalid_argument);
 }
 
 }  // namespace

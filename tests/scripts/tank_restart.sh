@@ -7,7 +7,8 @@
 #   state left out shows as a difference (without the pressure history the wall moment
 #   differs by 3e-8 relative after 30 steps, without the wall layers similarly).
 #   A checkpoint that cannot continue the run (none, not a checkpoint, another grid, a
-#   time past the deck's end) is bad input: exit 2; other physics gets a warning.
+#   time past the deck's end, another tank) is bad input: exit 2; other physics (a
+#   property, the motion or its type) gets a warning.
 # usage: tank_restart.sh SLOSH6_BINARY DECK PYTHON MPIEXEC
 set -uo pipefail
 bin=$1 deck=$2 python=$3 mpiexec=$4
@@ -93,6 +94,15 @@ mkdir -p "$work/junk" && echo junk >"$work/junk/checkpoint.h5"
 status=$?
 [ $status -eq 2 ] && grep -q "not a slosh6 tank checkpoint" "$work/junk.log" ||
   fail "restart from a file that is no checkpoint: exit $status, $(cat "$work/junk.log")"
+# Another tank on the same grid (box walls between grid planes: 20 x 12 x 20 cells for
+# both widths): the checkpoint's fields belong to the other tank.
+"$bin" tank "$deck" --set simulation.end_time=0.02 --set tank.cfd.cell_size=0.0625 \
+  --set "tank.size=[0.98, 0.5, 1.0]" --output "$work/tank" 2>/dev/null || fail "0.98 m box"
+"$bin" tank "$deck" --set simulation.end_time=0.05 --set tank.cfd.cell_size=0.0625 \
+  --set "tank.size=[0.97, 0.5, 1.0]" --output "$work/tank" --restart 2>"$work/tank.log"
+status=$?
+[ $status -eq 2 ] && grep -q "written for another tank (tank_size_x: 0.98 -> 0.97)" \
+  "$work/tank.log" || fail "restart on another tank: exit $status, $(cat "$work/tank.log")"
 echo "bad restarts refused with exit 2"
 
 # Other physics than the checkpointed run's: a warning naming the parameter, then the run.
@@ -100,4 +110,9 @@ echo "bad restarts refused with exit 2"
   --output "$work/whole1" --restart 2>"$work/changed.log" || fail "restart with a changed deck"
 grep -q "warning: .*liquid_density: 1000 -> 900" "$work/changed.log" ||
   fail "no warning for the changed density: $(cat "$work/changed.log")"
+"$bin" tank "$deck" --set simulation.end_time=0.6 --set motion.type=harmonic \
+  --set "motion.axis=[1, 0, 0]" --set motion.amplitude=0.1 --set motion.frequency=1 \
+  --output "$work/whole1" --restart 2>"$work/motion.log" || fail "restart with another motion"
+grep -q "warning: .*motion_type: constant -> harmonic" "$work/motion.log" ||
+  fail "no warning for the changed motion: $(cat "$work/motion.log")"
 echo "changed physics named in a warning"

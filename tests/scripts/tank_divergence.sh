@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# A slosh6 tank run whose flow can no longer be advanced stops with exit 3, naming the
+# fluid step, the time and the cause, and keeps what it has: the history up to the step
+# that failed, the fields at that time as the last snapshot, and the checkpoint before it.
+# No deck diverges on purpose (the time step follows the stability limits), so the run is
+# restarted with a pressure solve held to fewer iterations than its steps need
+# (-pressure_ksp_max_it 4: the steps of this case take 4 or 5); on 2 ranks, so that both
+# ranks stop together rather than one waiting for the other (the test has a time limit).
+# usage: tank_divergence.sh SLOSH6_BINARY DECK PYTHON MPIEXEC
+set -uo pipefail
+bin=$1 deck=$2 python=$3 mpiexec=$4
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+out="$work/run"
+"$mpiexec" -n 2 --oversubscribe "$bin" tank "$deck" --set simulation.end_time=0.1 \
+  --set simulation.field_interval=0.05 --output "$out" 2>/dev/null || fail "first run"
+PETSC_OPTIONS="-pressure_ksp_max_it 4" "$mpiexec" -n 2 --oversubscribe -x PETSC_OPTIONS \
+  "$bin" tank "$deck" --set simulation.end_time=1.0 --set simulation.field_interval=0.05 \
+  --output "$out" --restart 2>"$work/log"
+status=$?
+[ "$status" = 3 ] || { cat "$work/log"; fail "exit status $status, expected 3 (diverged)"; }
+message=$(grep -m1 '^error: ' "$work/log") || fail "no error message"
+echo "$message"
+pattern='^error: diverged in fluid step ([0-9]+) \(from t = ([0-9.]+) s\): pressure solve did not converge \(DIVERGED_ITS after 4 iterations'
+[[ $message =~ $pattern ]] || fail "the message does not name the step, the time and the cause"
+step=${BASH_REMATCH[1]} time=${BASH_REMATCH[2]}
+"$python" - "$out" "$step" "$time" <<'PY' || exit 1
+import re, sys
+import h5py
+out, step, time = sys.argv[1], int(sys.argv[2]), float(sys.argv[3])
+assert step > 21, f"failed in step {step}: the restarted run's first step (20 before it) " \
+    "should pass with 4 iterations, or the test no longer tests a failure mid-run"
+with h5py.File(f"{out}/tank.h5", "r") as f:
+    t = f["tank/time"][:]
+assert abs(t[-1] - time) < 1e-9, f"history ends at {t[-1]}, the step began at {time}"
+snapshots = [float(x) for x in re.findall(r'<Time Value="([0-9.e+-]+)"', open(f"{out}/fields.xdmf").read())]
+assert abs(snapshots[-1] - time) < 1e-9, f"last snapshot at {snapshots[-1]}, expected {time}"
+assert len(snapshots) == len(set(snapshots)), f"a snapshot listed twice: {snapshots}"
+with h5py.File(f"{out}/checkpoint.h5", "r") as f:
+    at = f.attrs["time"]
+assert abs(at - 0.1) < 1e-12, f"the checkpoint moved to t = {at}: it must stay the last good state"
+print(f"history to t = {t[-1]}, last of {len(snapshots)} snapshots at t = {snapshots[-1]}, "
+      f"checkpoint at t = {at}")
+PY
