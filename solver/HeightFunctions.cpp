@@ -5,11 +5,11 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <numeric>
 #include <optional>
 #include <utility>
 #include <vector>
 
+#include "Plic.hpp"
 #include "core/Conventions.hpp"
 
 namespace slosh6::curvature {
@@ -51,9 +51,6 @@ constexpr std::size_t kMinFitColumns = 7;
 /// columns are O(1) in cell units, so this is far above round-off and far below any
 /// well-posed fit).
 constexpr double kRankTolerance = 1e-8;
-/// Bisection steps for the PLIC plane constant: 2^-60 of the bracket (<= 1.8 cells) is
-/// below round-off.
-constexpr int kPlaneBisectionSteps = 60;
 /// PLIC fragments smaller than this (cell faces) carry no usable centroid.
 constexpr double kMinFragmentArea = 1e-12;
 
@@ -270,95 +267,12 @@ std::pair<Vec3, Vec3> tangents(const Vec3& n) {
   return {e1, n.cross(e1)};
 }
 
-// ---- PLIC plane in the unit cube [-1/2, 1/2]^3 (liquid where n . x <= alpha) ----------
-
-/// Length of {u in [-1/2, 1/2] : m u <= beta}.
-double segmentLength(double m, double beta) {
-  if (m == 0.0) return beta >= 0.0 ? 1.0 : 0.0;
-  return m > 0.0 ? std::clamp(beta / m + 0.5, 0.0, 1.0) : std::clamp(0.5 - beta / m, 0.0, 1.0);
-}
-
-/// Area of {(u, v) in [-1/2, 1/2]^2 : mu u + mv v <= beta}, by the divergence theorem on
-/// x: area = 1/2 (sum over the clipped edges of (x . N) L + (beta / |m|) L_line), with the
-/// line length from the closure of the boundary normals.
-double squareArea(double mu, double mv, double beta) {
-  const double m2 = mu * mu + mv * mv;
-  if (m2 == 0.0) return beta >= 0.0 ? 1.0 : 0.0;
-  const double uLow = segmentLength(mv, beta + 0.5 * mu);
-  const double uHigh = segmentLength(mv, beta - 0.5 * mu);
-  const double vLow = segmentLength(mu, beta + 0.5 * mv);
-  const double vHigh = segmentLength(mu, beta - 0.5 * mv);
-  return 0.25 * (uLow + uHigh + vLow + vHigh) +
-         0.5 * beta / m2 * (mu * (uLow - uHigh) + mv * (vLow - vHigh));
-}
-
-/// Liquid volume of the unit cube cut by the plane (same identity one dimension up).
-double cubeVolume(const Vec3& n, double alpha) {
-  double faces = 0.0;
-  double cap = 0.0;
-  for (int d = 0; d < 3; ++d) {
-    const double mu = n[(d + 1) % 3];
-    const double mv = n[(d + 2) % 3];
-    const double low = squareArea(mu, mv, alpha + 0.5 * n[d]);
-    const double high = squareArea(mu, mv, alpha - 0.5 * n[d]);
-    faces += low + high;
-    cap += n[d] * (low - high);
-  }
-  return faces / 6.0 + alpha * cap / (3.0 * n.squaredNorm());
-}
-
-/// Plane constant alpha with cubeVolume(n, alpha) = c (bisection: the volume is monotone).
-double planeConstant(const Vec3& n, double c) {
-  double high = 0.5 * n.cwiseAbs().sum();
-  double low = -high;
-  for (int step = 0; step < kPlaneBisectionSteps; ++step) {
-    const double mid = 0.5 * (low + high);
-    (cubeVolume(n, mid) < c ? low : high) = mid;
-  }
-  return 0.5 * (low + high);
-}
-
-/// Centroid and area of the polygon where the plane n . x = alpha cuts the unit cube.
-std::optional<FitPoint> capCentroid(const Vec3& n, double alpha) {
-  std::vector<Vec3> corners;
-  for (int d = 0; d < 3; ++d) {
-    if (n[d] == 0.0) continue;
-    const int a = (d + 1) % 3;
-    const int b = (d + 2) % 3;
-    for (const double pa : {-0.5, 0.5}) {
-      for (const double pb : {-0.5, 0.5}) {
-        const double xd = (alpha - n[a] * pa - n[b] * pb) / n[d];
-        if (std::abs(xd) > 0.5) continue;
-        Vec3 x;
-        x[a] = pa;
-        x[b] = pb;
-        x[d] = xd;
-        corners.push_back(x);
-      }
-    }
-  }
-  if (corners.size() < 3) return std::nullopt;
-  const Vec3 mean = std::accumulate(corners.begin(), corners.end(), Vec3(Vec3::Zero())) /
-                    static_cast<double>(corners.size());
-  const std::pair<Vec3, Vec3> frame = tangents(n);  // no structured binding: captured below
-  const Vec3& e1 = frame.first;
-  const Vec3& e2 = frame.second;
-  const auto angle = [&](const Vec3& x) {
-    return std::atan2((x - mean).dot(e2), (x - mean).dot(e1));
-  };
-  std::sort(corners.begin(), corners.end(),
-            [&](const Vec3& p, const Vec3& q) { return angle(p) < angle(q); });
-  double area = 0.0;
-  Vec3 moment = Vec3::Zero();
-  for (std::size_t m = 0; m < corners.size(); ++m) {
-    const Vec3& p = corners[m];
-    const Vec3& q = corners[(m + 1) % corners.size()];
-    const double triangle = 0.5 * (p - mean).cross(q - mean).dot(n);
-    area += triangle;
-    moment += triangle * (mean + p + q) / 3.0;
-  }
-  if (area < kMinFragmentArea) return std::nullopt;
-  return FitPoint{moment / area, area};
+/// The PLIC fragment of a mixed cell (exact plane constant, Plic.hpp), centred on the cell,
+/// weighted by its area; none where it is too small to carry a centroid.
+std::optional<FitPoint> fragment(const Vec3& n, double c) {
+  const plic::InterfacePolygon polygon = plic::interfacePolygon(n, plic::cubeAlpha(n, c));
+  if (polygon.area < kMinFragmentArea) return std::nullopt;
+  return FitPoint{polygon.centroid - Vec3::Constant(0.5), polygon.area};
 }
 
 /// Centroids of the PLIC fragments of the interface cells of the 3x3x3 block, weighted
@@ -373,8 +287,9 @@ std::vector<FitPoint> fragmentPoints(const Stencil& s) {
         if (s.isSolid(q) || phaseOf(c) != Phase::mixed) continue;
         const Vec3 n = youngsNormal(s, q);
         if (n.squaredNorm() == 0.0) continue;
-        const std::optional<FitPoint> fragment = capCentroid(n, planeConstant(n, c));
-        if (fragment) points.push_back({toVec(q) + fragment->x, fragment->weight});
+        if (const std::optional<FitPoint> f = fragment(n, c)) {
+          points.push_back({toVec(q) + f->x, f->weight});
+        }
       }
     }
   }

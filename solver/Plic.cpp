@@ -349,16 +349,19 @@ double boxVolume(const Vec3& n, double alpha, const Vec3& lo, const Vec3& hi) {
   return size.prod() * cubeVolume(n.cwiseProduct(size), alpha - n.dot(lo));
 }
 
-Vec3 interfaceCentroid(const Vec3& n, double alpha) {
+InterfacePolygon interfacePolygon(const Vec3& n, double alpha) {
   const Polygon poly = edgeIntersections(n, alpha);
-  if (poly.count == 0 || n.lpNorm<1>() <= 0.0) return nearestVertex(n, alpha);
-  return polygonAreaCentroid(n, poly).centroid;
+  if (poly.count == 0 || n.lpNorm<1>() <= 0.0) return {nearestVertex(n, alpha), 0.0};
+  const AreaCentroid r = polygonAreaCentroid(n, poly);
+  return {r.centroid, poly.count < 3 ? 0.0 : r.area};
+}
+
+Vec3 interfaceCentroid(const Vec3& n, double alpha) {
+  return interfacePolygon(n, alpha).centroid;
 }
 
 double interfaceArea(const Vec3& n, double alpha) {
-  const Polygon poly = edgeIntersections(n, alpha);
-  if (poly.count < 3 || n.lpNorm<1>() <= 0.0) return 0.0;
-  return polygonAreaCentroid(n, poly).area;
+  return interfacePolygon(n, alpha).area;
 }
 
 Vec3 mycNormal(const Array3<const double>& c, int i, int j, int k) {

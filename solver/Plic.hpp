@@ -97,6 +97,13 @@ Vec3 interfaceCentroid(const Vec3& n, double alpha);
 /// diagonal plane x = y); 0 where the plane misses the cube.
 double interfaceArea(const Vec3& n, double alpha);
 
+/// Both at once (one polygon).
+struct InterfacePolygon {
+  Vec3 centroid = Vec3::Zero();
+  double area = 0.0;
+};
+InterfacePolygon interfacePolygon(const Vec3& n, double alpha);
+
 /// Interface normal in cell (i,j,k) from the 3x3x3 neighbourhood of volume fractions c,
 /// Mixed Youngs-Centred (Aulisa et al. 2007). Points from liquid (c=1) towards gas (c=0),
 /// n ~ -grad c, normalised so |n_x|+|n_y|+|n_z| = 1; zero where c is uniform on the block.
