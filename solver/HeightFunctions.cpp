@@ -340,25 +340,49 @@ void forEachCell(const IndexBox& box, F&& f) {
 
 }  // namespace
 
-Result atCell(const Array3<const double>& c, const Array3<const double>& solid, int i, int j, int k,
-              double h) {
-  const Stencil s{c, solid, {i, j, k}};
-  const Vec3 n = youngsNormal(s, {0, 0, 0});
-  if (n.squaredNorm() == 0.0) return {};
+namespace {
+
+/// The cell's interface normal (Youngs) and the axes by decreasing |n_d| that have n_d != 0.
+struct Orientation {
+  Vec3 n = Vec3::Zero();
   std::array<int, 3> axes{0, 1, 2};
-  std::stable_sort(axes.begin(), axes.end(),
-                   [&](int a, int b) { return std::abs(n[a]) > std::abs(n[b]); });
-  for (const int axis : axes) {
-    if (n[axis] == 0.0) continue;
-    if (const auto kappa = heightCurvature(s, axis, n[axis] > 0.0 ? 1 : -1)) {
+  int count = 0;
+};
+
+Orientation orientation(const Stencil& s) {
+  Orientation o;
+  o.n = youngsNormal(s, {0, 0, 0});
+  if (o.n.squaredNorm() == 0.0) return o;
+  std::stable_sort(o.axes.begin(), o.axes.end(),
+                   [&](int a, int b) { return std::abs(o.n[a]) > std::abs(o.n[b]); });
+  for (const int axis : o.axes) o.count += o.n[axis] != 0.0 ? 1 : 0;
+  return o;
+}
+
+int sideOf(const Orientation& o, int axis) {
+  return o.n[axis] > 0.0 ? 1 : -1;
+}
+
+/// Header step 3: the 3x3 height functions, by decreasing |n_d|.
+Result heightsResult(const Stencil& s, const Orientation& o, double h) {
+  for (int m = 0; m < o.count; ++m) {
+    const int axis = o.axes[static_cast<std::size_t>(m)];
+    if (const auto kappa = heightCurvature(s, axis, sideOf(o, axis))) {
       return {*kappa / h, true, true};
     }
   }
-  // Least-squares heights: about the cell's own column first, then about the nearest
-  // columns (the curvature of the interface within a cell or two of this one).
+  return {};
+}
+
+/// Header step 4: least-squares heights, about the cell's own column first, then about
+/// the nearest columns (the curvature of the interface within a cell or two of this one);
+/// then the PLIC centroids.
+Result fitResult(const Stencil& s, const Orientation& o, double h) {
+  if (o.count == 0) return {};
   std::vector<ColumnBlock> blocks;
-  for (const int axis : axes) {
-    if (n[axis] != 0.0) blocks.emplace_back(s, axis, n[axis] > 0.0 ? 1 : -1);
+  for (int m = 0; m < o.count; ++m) {
+    const int axis = o.axes[static_cast<std::size_t>(m)];
+    blocks.emplace_back(s, axis, sideOf(o, axis));
   }
   for (const auto& centre : kFitCentres) {
     for (const ColumnBlock& block : blocks) {
@@ -367,54 +391,79 @@ Result atCell(const Array3<const double>& c, const Array3<const double>& solid, 
       }
     }
   }
-  if (const auto kappa = fragmentFitCurvature(s, n)) return {*kappa / h, false, true};
+  if (const auto kappa = fragmentFitCurvature(s, o.n)) return {*kappa / h, false, true};
   return {};
+}
+
+}  // namespace
+
+Result atCell(const Array3<const double>& c, const Array3<const double>& solid, int i, int j, int k,
+              double h) {
+  const Stencil s{c, solid, {i, j, k}};
+  const Orientation o = orientation(s);
+  if (const Result r = heightsResult(s, o, h); r.valid) return r;
+  return fitResult(s, o, h);
 }
 
 FieldStats field(const Array3<const double>& c, const Array3<const double>& solid,
                  Array3<double> kappa, const IndexBox& interior, double h) {
-  // Direct results on the interior and on the ring around it where the ghosts allow.
+  // Height-function results on the interior and on the ring around it where the ghosts
+  // allow; the fits (atCell's fallback, the costly part) only where field() uses them.
   const IndexBox region = interior.grown(1);
-  Field3<Result> direct(region);
-  Field3<char> flagged(region, 0);
+  Field3<Result> heights(region);
+  Field3<Result> fits(region);
+  Field3<char> flagged(region, 0);  // 1: interface cell, 2: and its fit is in `fits`
   forEachCell(region, [&](int i, int j, int k) {
     if (!interior.contains(i, j, k) && !(stencilFits(c, i, j, k) && stencilFits(solid, i, j, k)))
       return;
-    if (!isInterfaceCell(Stencil{c, solid, {i, j, k}})) return;
+    const Stencil s{c, solid, {i, j, k}};
+    if (!isInterfaceCell(s)) return;
     flagged(i, j, k) = 1;
-    direct(i, j, k) = atCell(c, solid, i, j, k, h);
+    heights(i, j, k) = heightsResult(s, orientation(s), h);
   });
+  const auto fit = [&](int i, int j, int k) -> const Result& {
+    if (flagged(i, j, k) == 1) {
+      const Stencil s{c, solid, {i, j, k}};
+      fits(i, j, k) = fitResult(s, orientation(s), h);
+      flagged(i, j, k) = 2;
+    }
+    return fits(i, j, k);
+  };
   FieldStats stats;
-  // Mean of the neighbours' results that pass `use`, over the 3x3x3 block.
-  const auto neighbourMean = [&](int i, int j, int k, auto use) -> std::optional<double> {
+  // Mean over the 3x3x3 block of the interface cells' results that `result` gives.
+  const auto neighbourMean = [&](int i, int j, int k, auto result) -> std::optional<double> {
     double sum = 0.0;
     int count = 0;
     forEachCell(IndexBox{{i - 1, j - 1, k - 1}, {3, 3, 3}}, [&](int a, int b, int e) {
-      if (flagged(a, b, e) != 0 && use(direct(a, b, e))) {
-        sum += direct(a, b, e).kappa;
+      if (flagged(a, b, e) == 0) return;
+      const Result& r = result(a, b, e);
+      if (r.valid) {
+        sum += r.kappa;
         ++count;
       }
     });
     if (count == 0) return std::nullopt;
     return sum / count;
   };
-  const auto fromHeights = [](const Result& r) { return r.valid && r.fromHeights; };
-  const auto valid = [](const Result& r) { return r.valid; };
+  const auto fromHeights = [&](int a, int b, int e) -> const Result& { return heights(a, b, e); };
+  // A cell whose heights failed: its fit (in field()'s fourth choice no neighbour has heights).
+  const auto fromFit = [&](int a, int b, int e) -> const Result& {
+    return heights(a, b, e).valid ? heights(a, b, e) : fit(a, b, e);
+  };
   forEachCell(interior, [&](int i, int j, int k) {
     double& out = kappa(i, j, k);
     out = 0.0;
     if (flagged(i, j, k) == 0) return;
-    const Result& r = direct(i, j, k);
-    if (fromHeights(r)) {
-      out = r.kappa;
+    if (heights(i, j, k).valid) {
+      out = heights(i, j, k).kappa;
       ++stats.heights;
     } else if (const auto mean = neighbourMean(i, j, k, fromHeights)) {
       out = *mean;
       ++stats.averaged;
-    } else if (r.valid) {
-      out = r.kappa;
+    } else if (const Result& own = fit(i, j, k); own.valid) {
+      out = own.kappa;
       ++stats.fallback;
-    } else if (const auto any = neighbourMean(i, j, k, valid)) {
+    } else if (const auto any = neighbourMean(i, j, k, fromFit)) {
       out = *any;
       ++stats.averaged;
     } else {
