@@ -334,9 +334,10 @@ RunSummary Simulation::run(const RunOptions& options) {
     } catch (const DivergenceError& e) {
       writer.flush();
       progress.finish();
-      throw DivergenceError("diverged in step " + std::to_string(n) +
-                            " (from t = " + std::to_string(t) + " s): " + e.what() +
-                            " (history written to " + summary.historyPath + ")");
+      std::ostringstream where;
+      where << std::setprecision(10) << "diverged in step " << n << " (from t = " << t
+            << " s): " << e.what() << " (history written to " << summary.historyPath << ")";
+      throw DivergenceError(where.str());
     }
     for (std::size_t k = 0; k < system_->tankCount(); ++k) {
       if (prop.tankDraw[k] == 0.0) continue;

@@ -1,6 +1,9 @@
 #include "VehicleFluidSystem.hpp"
 
 #include <stdexcept>
+#include <string>
+
+#include "core/Errors.hpp"
 
 namespace slosh6 {
 
@@ -144,7 +147,12 @@ std::vector<TankKinematics> VehicleFluidSystem::frozenKinematics(double t, const
 void VehicleFluidSystem::advanceIntervalModels(const std::vector<TankKinematics>& begin,
                                                const std::vector<TankKinematics>& end) {
   for (std::size_t k = 0; k < tanks_.size(); ++k) {
-    if (tanks_[k].model->advancesOverIntervals()) tanks_[k].model->advance(begin[k], end[k]);
+    if (!tanks_[k].model->advancesOverIntervals()) continue;
+    try {
+      tanks_[k].model->advance(begin[k], end[k]);
+    } catch (const DivergenceError& e) {
+      throw DivergenceError("tank " + tanks_[k].mount.name + ": " + e.what());
+    }
   }
 }
 

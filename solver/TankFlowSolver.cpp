@@ -240,33 +240,52 @@ double TankFlowSolver::stableTimeStep() const {
       .limit();
 }
 
+void TankFlowSolver::updateCurvature() {
+  const curvature::FieldStats k =
+      curvature::field(fields_->c.view(), {}, fields_->kappa.view(), domain_->owned(), grid().h);
+  limitCurvature(fields_->kappa, domain_->owned(), grid().h);
+  fields_->kappa.updateGhosts();
+  stats_.curvatureFallbacks += k.fallback;
+  stats_.curvatureFailures += k.failed;
+}
+
 void TankFlowSolver::step(const TankKinematics& middle, double dt) {
   FlowFields& f = *fields_;
-  const IndexBox& owned = domain_->owned();
-  double t0 = MPI_Wtime();
+  const double t0 = MPI_Wtime();
   // rho^n for the momentum transport; f.rho is rewritten from c^{n+1} below.
   std::swap(f.rhoFace, *densityBefore_);
+  // c^n, ghosts included, to go back to if the step cannot be completed: a diverged run
+  // writes its fields at t^n, all of that time (u and p change only at the step's end).
+  cBefore_.assign(f.c.field().values().begin(), f.c.field().values().end());
   vof_->advance(f, dt, totalSteps_);
   wetting_->fill(f.c);
   updateProperties();
-  double t1 = MPI_Wtime();
+  const double t1 = MPI_Wtime();
   stats_.secondsAdvection += t1 - t0;
-  const curvature::FieldStats k = curvature::field(f.c.view(), {}, f.kappa.view(), owned, grid().h);
-  limitCurvature(f.kappa, owned, grid().h);
-  f.kappa.updateGhosts();
-  stats_.curvatureFallbacks += k.fallback;
-  stats_.curvatureFailures += k.failed;
-  t0 = MPI_Wtime();
-  stats_.secondsCurvature += t0 - t1;
+  updateCurvature();
+  stats_.secondsCurvature += MPI_Wtime() - t1;
+  try {
+    completeStep(middle, dt);
+  } catch (const DivergenceError&) {  // collective (divergesTogether, the KSP's reason)
+    std::copy(cBefore_.begin(), cBefore_.end(), f.c.field().values().begin());
+    updateProperties();
+    updateCurvature();
+    throw;
+  }
+}
+
+void TankFlowSolver::completeStep(const TankKinematics& middle, double dt) {
+  FlowFields& f = *fields_;
+  const double t0 = MPI_Wtime();
   // The predictor finds an emptied control volume on the rank that owns it; no ghost
   // exchange inside it, so every rank reaches the reduction that tells the others.
   divergesTogether(domain_->comm(), [&] {
-    predictMomentum(f, grid(), owned,
+    predictMomentum(f, grid(), domain_->owned(),
                     {middle, dt, fluids_.surfaceTension, densityBefore_.get(), wallLayers_.get(),
                      predictorScratch_.get()},
                     *uStar_);
   });
-  t1 = MPI_Wtime();
+  const double t1 = MPI_Wtime();
   stats_.secondsMomentum += t1 - t0;
   const ProjectionResult p = projection_->project(f, *uStar_, dt);
   stats_.secondsPressure += MPI_Wtime() - t1;

@@ -122,6 +122,9 @@ class TankFlowSolver {
 
  private:
   void step(const TankKinematics& middle, double dt);
+  /// The step's momentum predictor and projection; step() goes back to c^n if they fail.
+  void completeStep(const TankKinematics& middle, double dt);
+  void updateCurvature();
   void updateProperties();
   void integrate();
 
@@ -137,6 +140,7 @@ class TankFlowSolver {
   std::unique_ptr<PredictorScratch> predictorScratch_;
   std::unique_ptr<WallWetting> wetting_;
   std::unique_ptr<WallLayers> wallLayers_;  ///< null: resolved wall shear
+  std::vector<double> cBefore_;             ///< c at the start of the current step (ghosted box)
   double time_ = 0.0;
   long totalSteps_ = 0;
   double discreteVolume_ = 0.0;

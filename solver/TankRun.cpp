@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -359,10 +360,10 @@ TankRunSummary runTank(const TankRunDeck& deck, MPI_Comm comm, const TankRunOpti
     try {
       solver.advance(begin, end);
     } catch (const DivergenceError& e) {  // collective: every rank is here
-      throw diverged(std::string("diverged in fluid step ") +
-                         std::to_string(solver.totalSteps() + 1) +
-                         " (from t = " + std::to_string(solver.time()) + " s): " + e.what(),
-                     solver.time());
+      std::ostringstream where;
+      where << std::setprecision(10) << "diverged in fluid step " << solver.totalSteps() + 1
+            << " (from t = " << solver.time() << " s): " << e.what();
+      throw diverged(where.str(), solver.time());
     }
     const long steps = solver.statistics().steps - stepsBefore;
     const double meanIts =
@@ -377,9 +378,10 @@ TankRunSummary runTank(const TankRunDeck& deck, MPI_Comm comm, const TankRunOpti
     summary.outputSeconds += MPI_Wtime() - outputStart;
     const std::string why = checkFlow(solver);
     if (!why.empty()) {
-      throw diverged("diverged at fluid step " + std::to_string(solver.totalSteps()) +
-                         ", t = " + std::to_string(end.time) + " s: " + why,
-                     end.time);
+      std::ostringstream where;
+      where << std::setprecision(10) << "diverged at fluid step " << solver.totalSteps()
+            << ", t = " << end.time << " s: " << why;
+      throw diverged(where.str(), end.time);
     }
     if (rank == 0) progress.update(end.time);
     // One reduction for both decisions, so that every rank takes them alike.

@@ -194,7 +194,9 @@ TEST(TankFlow, RestoreRedoesAnIntervalAlike) {
   const TankIntegrals again = s.integrals();
   EXPECT_LT((again.loads.force - first.loads.force).norm(), 1e-8 * first.loads.force.norm());
   EXPECT_LT((again.loads.moment - first.loads.moment).norm(), 1e-8 * first.loads.moment.norm());
-  EXPECT_GT(first.kineticEnergy, 0.0);  // it moved: the interval redone is not a rest state
+  // It moved: the released wave holds about rho g a^2 A / 4 = 0.5 J (a = 0.02 m over
+  // A = 0.5 m^2), a rest state round-off.
+  EXPECT_GT(first.kineticEnergy, 1e-3);
   // A state of another length (another grid or decomposition) is refused.
   std::vector<double> wrong = saved;
   wrong.pop_back();

@@ -29,11 +29,15 @@ step=${BASH_REMATCH[1]} time=${BASH_REMATCH[2]}
 import re, sys
 import h5py
 out, step, time = sys.argv[1], int(sys.argv[2]), float(sys.argv[3])
-assert step > 21, f"failed in step {step}: the restarted run's first step (20 before it) " \
-    "should pass with 4 iterations, or the test no longer tests a failure mid-run"
+interval = 0.005  # the deck's simulation.output_interval
+assert time > 0.1 + 1e-9, f"failed in step {step} at t = {time}: the restarted run's first " \
+    "steps should pass with 4 iterations, or the test no longer tests a failure mid-run"
 with h5py.File(f"{out}/tank.h5", "r") as f:
     t = f["tank/time"][:]
-assert abs(t[-1] - time) < 1e-9, f"history ends at {t[-1]}, the step began at {time}"
+# The rows of the intervals completed: the last ends at or before the failed step's start,
+# less than an interval before it.
+assert t[-1] <= time + 1e-9 and time - t[-1] < interval - 1e-9, \
+    f"history ends at {t[-1]}, the step began at {time}"
 snapshots = [float(x) for x in re.findall(r'<Time Value="([0-9.e+-]+)"', open(f"{out}/fields.xdmf").read())]
 assert abs(snapshots[-1] - time) < 1e-9, f"last snapshot at {snapshots[-1]}, expected {time}"
 assert len(snapshots) == len(set(snapshots)), f"a snapshot listed twice: {snapshots}"
