@@ -240,13 +240,12 @@ double TankFlowSolver::stableTimeStep() const {
       .limit();
 }
 
-void TankFlowSolver::updateCurvature() {
+curvature::FieldStats TankFlowSolver::updateCurvature() {
   const curvature::FieldStats k =
       curvature::field(fields_->c.view(), {}, fields_->kappa.view(), domain_->owned(), grid().h);
   limitCurvature(fields_->kappa, domain_->owned(), grid().h);
   fields_->kappa.updateGhosts();
-  stats_.curvatureFallbacks += k.fallback;
-  stats_.curvatureFailures += k.failed;
+  return k;
 }
 
 void TankFlowSolver::step(const TankKinematics& middle, double dt) {
@@ -262,14 +261,16 @@ void TankFlowSolver::step(const TankKinematics& middle, double dt) {
   updateProperties();
   const double t1 = MPI_Wtime();
   stats_.secondsAdvection += t1 - t0;
-  updateCurvature();
+  const curvature::FieldStats k = updateCurvature();
+  stats_.curvatureFallbacks += k.fallback;
+  stats_.curvatureFailures += k.failed;
   stats_.secondsCurvature += MPI_Wtime() - t1;
   try {
     completeStep(middle, dt);
   } catch (const DivergenceError&) {  // collective (divergesTogether, the KSP's reason)
     std::copy(cBefore_.begin(), cBefore_.end(), f.c.field().values().begin());
     updateProperties();
-    updateCurvature();
+    (void)updateCurvature();
     throw;
   }
 }
@@ -306,12 +307,10 @@ void TankFlowSolver::completeStep(const TankKinematics& middle, double dt) {
 void TankFlowSolver::initialisePressure(const TankKinematics& start) {
   FlowFields& f = *fields_;
   for (GhostedField& u : f.u) u.fill(0.0);
-  const IndexBox& owned = domain_->owned();
-  (void)curvature::field(f.c.view(), {}, f.kappa.view(), owned, grid().h);
-  f.kappa.updateGhosts();
+  (void)updateCurvature();  // limited as in every step: the same balance of forces
   const double dt = stableTimeStep();
   divergesTogether(domain_->comm(), [&] {
-    predictMomentum(f, grid(), owned, {start, dt, fluids_.surfaceTension}, *uStar_);
+    predictMomentum(f, grid(), domain_->owned(), {start, dt, fluids_.surfaceTension}, *uStar_);
   });
   (void)projection_->project(f, *uStar_, dt);
   projection_->forgetHistory();

@@ -26,6 +26,7 @@
 
 #include "FlowFields.hpp"
 #include "FluidModel.hpp"
+#include "HeightFunctions.hpp"
 #include "InitialCondition.hpp"
 #include "TankCheckpoint.hpp"
 #include "TankIntegrals.hpp"
@@ -124,7 +125,8 @@ class TankFlowSolver {
   void step(const TankKinematics& middle, double dt);
   /// The step's momentum predictor and projection; step() goes back to c^n if they fail.
   void completeStep(const TankKinematics& middle, double dt);
-  void updateCurvature();
+  /// kappa^{n+1} from c^{n+1}, limited to 1/h, ghosts exchanged; the fit statistics.
+  curvature::FieldStats updateCurvature();
   void updateProperties();
   void integrate();
 
