@@ -79,21 +79,15 @@ foreach(case RectangularTankSloshFrequencyAndMomentumBalance CylinderSloshFreque
   set_tests_properties(validation_${case} PROPERTIES LABELS validation TIMEOUT 900
                        ENVIRONMENT "${SLOSH6_MPI_ENV}")
 endforeach()
-add_test(NAME tank_fields_and_restart
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/tank_fields.sh $<TARGET_FILE:slosh6>
-                 ${PROJECT_SOURCE_DIR}/input/tank/hydrostatic_box.yaml ${SLOSH6_PYTHON}
-                 ${MPIEXEC_EXECUTABLE})
-set_tests_properties(tank_fields_and_restart PROPERTIES LABELS "mpi;io" TIMEOUT 300
-                     ENVIRONMENT "${SLOSH6_MPI_ENV}")
-add_test(NAME tank_checkpoint_restart
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/tank_restart.sh $<TARGET_FILE:slosh6>
-                 ${PROJECT_SOURCE_DIR}/input/tank/slosh_box.yaml ${SLOSH6_PYTHON}
-                 ${MPIEXEC_EXECUTABLE})
-set_tests_properties(tank_checkpoint_restart PROPERTIES LABELS "mpi;io" TIMEOUT 300
-                     ENVIRONMENT "${SLOSH6_MPI_ENV}")
-add_test(NAME tank_divergence_keeps_its_state
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/tank_divergence.sh $<TARGET_FILE:slosh6>
-                 ${PROJECT_SOURCE_DIR}/input/tank/slosh_box.yaml ${SLOSH6_PYTHON}
-                 ${MPIEXEC_EXECUTABLE})
-set_tests_properties(tank_divergence_keeps_its_state PROPERTIES LABELS "mpi;io" TIMEOUT 120
-                     ENVIRONMENT "${SLOSH6_MPI_ENV}")
+# Scripts that run `slosh6 tank` on a deck through mpiexec and check the files it writes.
+function(add_tank_script_test name script deck timeout)
+  add_test(NAME ${name}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scripts/${script} $<TARGET_FILE:slosh6>
+                   ${PROJECT_SOURCE_DIR}/input/tank/${deck} ${SLOSH6_PYTHON}
+                   ${MPIEXEC_EXECUTABLE})
+  set_tests_properties(${name} PROPERTIES LABELS "mpi;io" TIMEOUT ${timeout}
+                       ENVIRONMENT "${SLOSH6_MPI_ENV}")
+endfunction()
+add_tank_script_test(tank_fields_and_restart tank_fields.sh hydrostatic_box.yaml 300)
+add_tank_script_test(tank_checkpoint_restart tank_restart.sh slosh_box.yaml 300)
+add_tank_script_test(tank_divergence_keeps_its_state tank_divergence.sh slosh_box.yaml 120)

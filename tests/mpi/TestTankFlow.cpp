@@ -34,6 +34,28 @@ void run(TankFlowSolver& s, const std::function<TankKinematics(double)>& motion,
   }
 }
 
+/// The 1.0 x 0.5 x 1.0 m box at 16 cells per metre, half full, its surface released from
+/// a 0.02 m first-mode cosine and shaken along x (0.5 m/s^2 at 4 rad/s) under 1 g.
+struct ShakenBox {
+  CfdSettings settings;
+  InitialSurface surface;
+  ShakenBox() {
+    settings.cellSize = 1.0 / 16.0;
+    settings.maxTimeStep = 0.005;
+    surface.specificForce = Vec3(0.0, 0.0, 9.81);
+    surface.perturbation = 0.02;
+    surface.xMin = -0.5;
+    surface.xLength = 1.0;
+  }
+  [[nodiscard]] TankFlowSolver solver(MPI_Comm comm) const {
+    return TankFlowSolver(comm, TankShape::box(Vec3(1.0, 0.5, 1.0)), waterAir, 0.25, settings,
+                          surface, 0.0);
+  }
+  static TankKinematics motion(double t) {
+    return still(Vec3(0.5 * std::sin(4.0 * t), 0.0, 9.81), t);
+  }
+};
+
 double maxSpeed(const TankFlowSolver& s) {
   double local = 0.0;
   for (const GhostedField& u : s.fields().u) {
@@ -131,18 +153,10 @@ TEST(TankFlow, WallLoadsIndependentOfRankCount) {
   MPI_Comm_size(MPI_COMM_WORLD, &size);
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   if (size < 2) GTEST_SKIP() << "needs 2 ranks";
-  CfdSettings cfg;
-  cfg.cellSize = 1.0 / 16.0;
-  cfg.maxTimeStep = 0.005;
-  InitialSurface flat;
-  flat.specificForce = Vec3(0.0, 0.0, 9.81);
-  flat.perturbation = 0.02;
-  flat.xMin = -0.5;
-  flat.xLength = 1.0;
-  const auto motion = [](double t) { return still(Vec3(0.5 * std::sin(4.0 * t), 0.0, 9.81), t); };
+  const ShakenBox box;
   const auto loads = [&](MPI_Comm comm) {
-    TankFlowSolver s(comm, TankShape::box(Vec3(1.0, 0.5, 1.0)), waterAir, 0.25, cfg, flat, 0.0);
-    run(s, motion, 0.25, 0.05);
+    TankFlowSolver s = box.solver(comm);
+    run(s, ShakenBox::motion, 0.25, 0.05);
     return s.integrals().loads;
   };
   const WallLoads parallel = loads(MPI_COMM_WORLD);
@@ -167,17 +181,8 @@ TEST(TankFlow, WallLoadsIndependentOfRankCount) {
 // 3e-5 (and the step count by one), without the wall layers' state by 9e-4, without the
 // pressure by 20 (the redone interval then takes twice the steps).
 TEST(TankFlow, RestoreRedoesAnIntervalAlike) {
-  CfdSettings cfg;
-  cfg.cellSize = 1.0 / 16.0;
-  cfg.maxTimeStep = 0.005;
-  InitialSurface flat;
-  flat.specificForce = Vec3(0.0, 0.0, 9.81);
-  flat.perturbation = 0.02;
-  flat.xMin = -0.5;
-  flat.xLength = 1.0;
-  const auto motion = [](double t) { return still(Vec3(0.5 * std::sin(4.0 * t), 0.0, 9.81), t); };
-  TankFlowSolver s(MPI_COMM_WORLD, TankShape::box(Vec3(1.0, 0.5, 1.0)), waterAir, 0.25, cfg, flat,
-                   0.0);
+  TankFlowSolver s = ShakenBox().solver(MPI_COMM_WORLD);
+  const auto motion = ShakenBox::motion;
   run(s, motion, 0.1, 0.05);
   const std::vector<double> saved = s.save();
   const double savedTime = s.time();
