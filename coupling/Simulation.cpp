@@ -335,7 +335,8 @@ RunSummary Simulation::run(const RunOptions& options) {
       writer.flush();
       progress.finish();
       std::ostringstream where;
-      where << std::setprecision(10) << "diverged in step " << n << " (from t = " << t
+      // Step n + 1 goes from t_n to t_{n+1}, as checkState's "at step n" is the state at t_n.
+      where << std::setprecision(10) << "diverged in step " << n + 1 << " (from t = " << t
             << " s): " << e.what() << " (history written to " << summary.historyPath << ")";
       throw DivergenceError(where.str());
     }

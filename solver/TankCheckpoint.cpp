@@ -57,7 +57,8 @@ bool differs(PetscViewer viewer, const CheckpointParameter& p, bool absentDiffer
   if (!there && !absentDiffers) return false;
   line << p.name << ": ";
   if (!p.choice.empty()) {
-    const std::string was = there ? readTextAttribute(viewer, name.c_str()) : "(none)";
+    const std::string was =
+        there ? readTextAttribute(viewer, name.c_str()) : "(not in the checkpoint)";
     line << was << " -> " << p.choice;
     return was != p.choice;
   }
@@ -65,7 +66,7 @@ bool differs(PetscViewer viewer, const CheckpointParameter& p, bool absentDiffer
   if (there) {
     line << was;
   } else {
-    line << "(none)";
+    line << "(not in the checkpoint)";
   }
   line << " -> " << p.value;
   return !there || std::abs(was - p.value) > 1e-12 * std::max(std::abs(was), std::abs(p.value));

@@ -256,6 +256,8 @@ void TankFlowSolver::step(const TankKinematics& middle, double dt) {
   // c^n, ghosts included, to go back to if the step cannot be completed: a diverged run
   // writes its fields at t^n, all of that time (u and p change only at the step's end).
   cBefore_.assign(f.c.field().values().begin(), f.c.field().values().end());
+  layersBefore_.clear();  // the predictor advances the wall layers before it may fail
+  if (wallLayers_) wallLayers_->appendState(layersBefore_);
   vof_->advance(f, dt, totalSteps_);
   wetting_->fill(f.c);
   updateProperties();
@@ -269,6 +271,8 @@ void TankFlowSolver::step(const TankKinematics& middle, double dt) {
     completeStep(middle, dt);
   } catch (const DivergenceError&) {  // collective (divergesTogether, the KSP's reason)
     std::copy(cBefore_.begin(), cBefore_.end(), f.c.field().values().begin());
+    if (wallLayers_) wallLayers_->setState(layersBefore_.data());
+    projection_->forgetHistory();  // the solver moved p^n into its history before failing
     updateProperties();
     (void)updateCurvature();
     throw;

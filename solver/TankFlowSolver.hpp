@@ -87,7 +87,10 @@ class TankFlowSolver {
   /// state, is discarded), so that the first wall loads are already the hydrostatic ones.
   void initialisePressure(const TankKinematics& start);
 
-  /// Advance from begin.time (the solver's current time) to end.time.
+  /// Advance from begin.time (the solver's current time) to end.time. A step that cannot
+  /// be completed throws DivergenceError on every rank, the flow left at that step's start
+  /// (time(), fields, wall layers; the pressure extrapolation's history dropped);
+  /// integrals() stay those of the last completed call.
   void advance(const TankKinematics& begin, const TankKinematics& end);
 
   [[nodiscard]] double time() const { return time_; }
@@ -143,6 +146,7 @@ class TankFlowSolver {
   std::unique_ptr<WallWetting> wetting_;
   std::unique_ptr<WallLayers> wallLayers_;  ///< null: resolved wall shear
   std::vector<double> cBefore_;             ///< c at the start of the current step (ghosted box)
+  std::vector<double> layersBefore_;        ///< the wall layers' state at the step's start
   double time_ = 0.0;
   long totalSteps_ = 0;
   double discreteVolume_ = 0.0;
