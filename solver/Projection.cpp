@@ -7,17 +7,6 @@
 
 namespace slosh6 {
 
-double netOutflow(const FaceFields& u, const FaceFields& aperture, int i, int j, int k) {
-  double out = 0.0;
-  for (int d = 0; d < 3; ++d) {
-    const auto ud = static_cast<std::size_t>(d);
-    const Array3<const double> a = aperture[ud].view();
-    const Array3<const double> v = u[ud].view();
-    out += a.shifted(i, j, k, d, 1) * v.shifted(i, j, k, d, 1) - a(i, j, k) * v(i, j, k);
-  }
-  return out;
-}
-
 Projection::Projection(const TankDomain& domain, const FlowFields& fields, double relativeTolerance,
                        double rebuildFactor)
     : domain_(domain),
@@ -41,8 +30,8 @@ ProjectionResult Projection::project(FlowFields& fields, FaceFields& uStar, doub
       b(i, j, k) = a(i, j, k) > 0.0 ? a(i, j, k) / rhoFace(i, j, k) : 0.0;
     });
   }
-  forEachCell(owned, [&](int i, int j, int k) {
-    rhs_(i, j, k) = -(h / dt) * netOutflow(uStar, fields.aperture, i, j, k);
+  forEachNetOutflow(uStar, fields.aperture, owned, [&](int i, int j, int k, double outflow) {
+    rhs_(i, j, k) = -(h / dt) * outflow;
   });
   ProjectionResult result;
   result.solve = solver_.solve(beta_, rhs_, fields.p);
@@ -64,12 +53,10 @@ ProjectionResult Projection::project(FlowFields& fields, FaceFields& uStar, doub
     });
   }
   for (GhostedField& f : fields.u) f.updateGhosts();
-  forEachCell(owned, [&](int i, int j, int k) {
-    const double v = fields.volume(i, j, k);
-    if (v > 0.0) {
-      result.maxDivergence = std::max(
-          result.maxDivergence, std::abs(netOutflow(fields.u, fields.aperture, i, j, k)) / (v * h));
-    }
+  const Array3<const double> volume = fields.volume.view();
+  forEachNetOutflow(fields.u, fields.aperture, owned, [&](int i, int j, int k, double outflow) {
+    const double v = volume(i, j, k);
+    if (v > 0.0) result.maxDivergence = std::max(result.maxDivergence, std::abs(outflow) / (v * h));
   });
   return result;
 }
