@@ -48,6 +48,13 @@ std::string readTextAttribute(PetscViewer viewer, const char* name) {
   return text;
 }
 
+/// Relative difference below which a parameter is the same: the attribute holds the
+/// double the deck gave, bit for bit, so this admits only the same value written another
+/// way in the deck (0.1 against 1e-1 parse alike; 1/3 to 16 digits differs by ~1e-16).
+constexpr double kSameParameter = 1e-12;
+/// How a parameter absent from an older checkpoint is named.
+constexpr const char* kNotRecorded = "(not in the checkpoint)";
+
 /// The parameter's value in the checkpoint differs from p's (or is not there).
 bool differs(PetscViewer viewer, const CheckpointParameter& p, bool absentDiffers,
              std::ostringstream& line) {
@@ -57,8 +64,7 @@ bool differs(PetscViewer viewer, const CheckpointParameter& p, bool absentDiffer
   if (!there && !absentDiffers) return false;
   line << p.name << ": ";
   if (!p.choice.empty()) {
-    const std::string was =
-        there ? readTextAttribute(viewer, name.c_str()) : "(not in the checkpoint)";
+    const std::string was = there ? readTextAttribute(viewer, name.c_str()) : kNotRecorded;
     line << was << " -> " << p.choice;
     return was != p.choice;
   }
@@ -66,10 +72,11 @@ bool differs(PetscViewer viewer, const CheckpointParameter& p, bool absentDiffer
   if (there) {
     line << was;
   } else {
-    line << "(not in the checkpoint)";
+    line << kNotRecorded;
   }
   line << " -> " << p.value;
-  return !there || std::abs(was - p.value) > 1e-12 * std::max(std::abs(was), std::abs(p.value));
+  return !there ||
+         std::abs(was - p.value) > kSameParameter * std::max(std::abs(was), std::abs(p.value));
 }
 
 void view(Vec v, const char* name, PetscViewer viewer) {
