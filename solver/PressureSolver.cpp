@@ -39,6 +39,14 @@ constexpr double solidDiagonalFraction = 1e-6;
 /// 1.6: 6.5 / 5.7, 1.8: 6.4 / 5.8, 2.0: 6.5 / 5.9, 2.2: 6.7 / 6.0 (walls and the free
 /// surface, where the factor of 2 does not hold, favour a little less than 2).
 constexpr double defaultCorrectionScale = 1.8;
+/// Levels of fewer cells recurse once into the next coarser level (a V-cycle below them)
+/// instead of twice: there the W-cycle's second coarse correction bought no iteration and
+/// its sweeps are latency-bound on several ranks. Measured from t = 0 to 1.5 s, iterations
+/// per step with W on every level / V on the levels below this size: box 32 x 16 x 32
+/// 4.33 / 4.33 (V on every level: 4.94), capsule 32 x 32 x 48 4.97 / 4.97, box 64 x 32 x 64
+/// and capsule 64 x 64 x 88 (to 1 and 0.4 s) 4.44 / 4.45 and 5.2 / 5.2; pressure phase on two
+/// ranks -5 % on the two smaller grids, within the runs' spread on the larger.
+constexpr PetscInt wCycleMinCells = 4096;
 /// Upper end of the Jacobi-scaled operators' spectrum on every level (Gershgorin: the rows
 /// are weakly diagonally dominant with a positive diagonal; setMultigridDefaults).
 constexpr double jacobiSpectrumBound = 2.0;
@@ -256,7 +264,7 @@ void PressureSolver::setMultigridDefaults() {
   // smoother on any decomposition.
   PC pc = nullptr;
   SLOSH6_PETSC(KSPGetPC(ksp_.get(), &pc));
-  SLOSH6_PETSC(PCMGSetCycleType(pc, PC_MG_CYCLE_W));
+  setCycleIndices(pc);
   defaultOption("-pressure_mg_levels_pc_type", "jacobi");
   defaultOption("-pressure_mg_levels_ksp_max_it", "2");
   readCorrectionScale();
@@ -280,6 +288,28 @@ void PressureSolver::setMultigridDefaults() {
   defaultOption("-pressure_mg_coarse_pc_type", "redundant");
   defaultOption("-pressure_mg_coarse_redundant_pc_type", "lu");
   defaultOption("-pressure_mg_coarse_redundant_pc_factor_shift_type", "nonzero");
+}
+
+void PressureSolver::setCycleIndices(PC pc) const {
+  // W-cycles, and a single recursion below the levels of fewer than the set number of
+  // cells (every level halves the grid along each axis).
+  SLOSH6_PETSC(PCMGSetCycleType(pc, PC_MG_CYCLE_W));
+  PetscInt minCells = wCycleMinCells;
+  PetscBool given = PETSC_FALSE;
+  SLOSH6_PETSC(
+      PetscOptionsGetInt(nullptr, "pressure_", "-mg_w_cycle_min_cells", &minCells, &given));
+  if (minCells < 0) {
+    throw PetscFailure("PETSc option -pressure_mg_w_cycle_min_cells must be >= 0, got " +
+                       std::to_string(minCells));
+  }
+  PetscInt levels = 0;
+  SLOSH6_PETSC(PCMGGetLevels(pc, &levels));
+  const std::array<int, 3>& n = domain_.grid().n;
+  for (PetscInt l = 1; l < levels; ++l) {
+    const PetscInt factor = PetscInt{1} << (levels - 1 - l);
+    const PetscInt cells = (n[0] / factor) * (n[1] / factor) * (n[2] / factor);
+    if (cells < minCells) SLOSH6_PETSC(PCMGSetCycleTypeOnLevel(pc, l, PC_MG_CYCLE_V));
+  }
 }
 
 bool PressureSolver::buildStencilHierarchy() {
@@ -452,7 +482,7 @@ void PressureSolver::coarsenStencils() {
     levels_[l]->coarsen(*levels_[l + 1], correctionScale_);
     markChanged(levelShells_[l].get());
   }
-  coarseMatrix_ = levels_.front()->assemble();
+  levels_.front()->assemble(coarseMatrix_);
   PC pc = nullptr;
   KSP coarse = nullptr;
   SLOSH6_PETSC(KSPGetPC(ksp_.get(), &pc));

@@ -14,7 +14,9 @@
  * Solved with PETSc KSP on the tank's DMDA: CG preconditioned by geometric multigrid
  * (PCMG, piecewise-constant transfer, Galerkin coarse operators divided by an
  * over-correction factor, -pressure_mg_correction_scale, default 1.8; W-cycles with two
- * Chebyshev-Jacobi sweeps, LU on the coarsest level; as many levels as the grid and its
+ * Chebyshev-Jacobi sweeps, a single recursion below the levels of fewer than 4096 cells,
+ * -pressure_mg_w_cycle_min_cells; LU on the coarsest level, its matrix's pattern and
+ * symbolic factorization kept from step to step; as many levels as the grid and its
  * decomposition halve into, at least 3). By default the operator and every level are
  * matrix-free 7-point stencils (StencilOperator: the same coarse operators, computed on the
  * stencil, the product at half the memory traffic of AIJ's: box 64 x 32 x 64, 120 steps,
@@ -103,6 +105,8 @@ class PressureSolver {
   void setupGalerkinMultigrid(PC pc, int levels);
   void setupStencilMultigrid(PC pc);
   void setMultigridDefaults();
+  /// W-cycles, V below the small levels (-pressure_mg_w_cycle_min_cells).
+  void setCycleIndices(PC pc) const;
   void fillFineStencil(const std::array<GhostedField, 3>& beta);
   void coarsenStencils();
   void attachCoarseNullSpace();

@@ -308,9 +308,8 @@ MatHandle StencilOperator::createShell() const {
   return shell;
 }
 
-MatHandle StencilOperator::assemble() const {
-  MatHandle a;
-  SLOSH6_PETSC(DMCreateMatrix(dm_.get(), a.out()));
+void StencilOperator::assemble(MatHandle& a) const {
+  if (!a) SLOSH6_PETSC(DMCreateMatrix(dm_.get(), a.out()));
   const std::array<PetscInt, 3> n = totalCells(ownership_);
   std::size_t c = 0;
   forEachCell(owned_, [&](int i, int j, int k) {
@@ -342,7 +341,6 @@ MatHandle StencilOperator::assemble() const {
   });
   SLOSH6_PETSC(MatAssemblyBegin(a.get(), MAT_FINAL_ASSEMBLY));
   SLOSH6_PETSC(MatAssemblyEnd(a.get(), MAT_FINAL_ASSEMBLY));
-  return a;
 }
 
 MatHandle StencilOperator::prolongationFrom(const StencilOperator& coarse) const {

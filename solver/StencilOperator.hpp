@@ -64,8 +64,12 @@ class StencilOperator {
   /// A new MATSHELL applying this operator (it must outlive the matrix): y = A x,
   /// r = b - A x and the diagonal.
   [[nodiscard]] MatHandle createShell() const;
-  /// The same operator assembled (AIJ on this level's DMDA), for a direct coarse solve.
-  [[nodiscard]] MatHandle assemble() const;
+  /// The same operator assembled (AIJ on this level's DMDA), for a direct coarse solve:
+  /// into `matrix`, created on the first call; later calls overwrite its values in the
+  /// same pattern (every stencil entry, zeros included), so that PETSc keeps what depends on
+  /// the pattern alone (the LU's ordering and symbolic factorization, the redundant copies'
+  /// layout).
+  void assemble(MatHandle& matrix) const;
   /// Piecewise-constant prolongation from `coarse` to this level.
   [[nodiscard]] MatHandle prolongationFrom(const StencilOperator& coarse) const;
 

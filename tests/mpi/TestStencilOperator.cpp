@@ -96,7 +96,8 @@ void expectMatchesAssembled(const std::array<int, 3>& n) {
   StencilOperator op(MPI_COMM_WORLD, worldOwnership(n));
   fillRandom(op, n);
   const MatHandle shell = op.createShell();
-  const MatHandle assembled = op.assemble();
+  MatHandle assembled;
+  op.assemble(assembled);
   VecHandle x, b, y, reference, r;
   SLOSH6_PETSC(MatCreateVecs(assembled.get(), x.out(), y.out()));
   SLOSH6_PETSC(VecDuplicate(y.get(), reference.out()));
@@ -149,15 +150,45 @@ TEST(StencilOperator, CoarseLevelIsOverCorrectedGalerkinProduct) {
   fillRandom(fine, n);
   constexpr double scale = 1.8;
   coarse.coarsen(fine, scale);
-  const MatHandle fineMatrix = fine.assemble();
+  MatHandle fineMatrix;
+  fine.assemble(fineMatrix);
   const MatHandle prolongation = fine.prolongationFrom(coarse);
   MatHandle galerkin;
   SLOSH6_PETSC(MatPtAP(fineMatrix.get(), prolongation.get(), MAT_INITIAL_MATRIX, PETSC_DEFAULT,
                        galerkin.out()));
   SLOSH6_PETSC(MatScale(galerkin.get(), 1.0 / scale));
-  const MatHandle coarseMatrix = coarse.assemble();
+  MatHandle coarseMatrix;
+  coarse.assemble(coarseMatrix);
   // Sums of 4 faces and 8 excesses in another order than PETSc's: round-off.
   EXPECT_LE(relativeDifference(coarseMatrix.get(), galerkin.get()), roundOff);
+}
+
+// Assembling into the matrix of an earlier assembly (the pressure solver's coarsest level,
+// every step) gives the new coefficients in the same pattern: the entries equal a fresh
+// assembly's bit for bit (the same numbers copied), the nonzero state is unchanged (what
+// PETSc keeps the LU's symbolic factorization by), and the matrix object is the same.
+TEST(StencilOperator, ReassemblyOverwritesValuesInPlace) {
+  const std::array<int, 3> n{8, 6, 12};
+  StencilOperator op(MPI_COMM_WORLD, worldOwnership(n));
+  fillRandom(op, n);
+  MatHandle reused;
+  op.assemble(reused);
+  const Mat first = reused.get();
+  PetscObjectState pattern = 0, after = 0;
+  SLOSH6_PETSC(MatGetNonzeroState(reused.get(), &pattern));
+  // Other coefficients: the same faces scaled and one face closed (a zero entry, kept).
+  for (int d = 0; d < 3; ++d) {
+    for (double& a : op.face(d)) a *= 1.0 + 0.5 * d;
+  }
+  op.face(0)[op.face(0).size() / 2] = 0.0;
+  op.updateDiagonal();
+  op.assemble(reused);
+  MatHandle fresh;
+  op.assemble(fresh);
+  SLOSH6_PETSC(MatGetNonzeroState(reused.get(), &after));
+  EXPECT_EQ(reused.get(), first);
+  EXPECT_EQ(after, pattern);
+  EXPECT_EQ(relativeDifference(reused.get(), fresh.get()), 0.0);
 }
 
 /// The largest amount by which a row's off-diagonal magnitudes exceed its diagonal, relative
@@ -207,7 +238,8 @@ TEST(StencilOperator, EveryLevelIsDiagonallyDominant) {
     levels.push_back(std::move(coarse));
   }
   for (const auto& level : levels) {
-    const MatHandle matrix = level->assemble();
+    MatHandle matrix;
+    level->assemble(matrix);
     const auto [worst, smallestDiagonal] = worstDominance(matrix.get());
     EXPECT_LE(worst, roundOff);
     EXPECT_GE(smallestDiagonal, 0.0);
