@@ -8,6 +8,7 @@
  */
 #include <petscdmda.h>
 #include <petscksp.h>
+#include <petscsf.h>
 
 #include <stdexcept>
 #include <string>
@@ -69,6 +70,7 @@ using MatHandle = PetscHandle<Mat, MatDestroy>;
 using KspHandle = PetscHandle<KSP, KSPDestroy>;
 using VecScatterHandle = PetscHandle<VecScatter, VecScatterDestroy>;
 using IsHandle = PetscHandle<IS, ISDestroy>;
+using SfHandle = PetscHandle<PetscSF, PetscSFDestroy>;
 using NullSpaceHandle = PetscHandle<MatNullSpace, MatNullSpaceDestroy>;
 
 /// PetscInitialize / PetscFinalize around a scope (after MPI_Init, before MPI_Finalize).

@@ -1,7 +1,11 @@
 #include "TankDomain.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 #include <tuple>
+#include <vector>
+
+#include "FlowFields.hpp"
 
 namespace slosh6 {
 
@@ -86,18 +90,64 @@ TankDomain::TankDomain(MPI_Comm comm, const UniformGrid& grid, int ghostWidth, i
   SLOSH6_PETSC(DMDAGetGhostCorners(dm_.get(), &x, &y, &z, &m, &n, &p));
   ghosted_ = {{static_cast<int>(x), static_cast<int>(y), static_cast<int>(z)},
               {static_cast<int>(m), static_cast<int>(n), static_cast<int>(p)}};
+  createGhostExchange();
+}
+
+void TankDomain::createGhostExchange() {
+  // Every rank's owned box from the ownership ranges (ranks numbered x fastest, as the
+  // DMDA's), grown by the ghost width: its ghosted box (ghosted boundaries on every side).
+  std::array<std::vector<int>, 3> first;
+  const PetscInt* ranges[3] = {nullptr, nullptr, nullptr};
+  SLOSH6_PETSC(DMDAGetOwnershipRanges(dm_.get(), &ranges[0], &ranges[1], &ranges[2]));
+  for (std::size_t d = 0; d < 3; ++d) {
+    first[d].assign(1, 0);
+    for (int r = 0; r < ranksPerAxis_[d]; ++r) {
+      first[d].push_back(first[d].back() + static_cast<int>(ranges[d][r]));
+    }
+  }
+  if (owned_.grown(ghostWidth_).start != ghosted_.start ||
+      owned_.grown(ghostWidth_).size != ghosted_.size) {
+    throw std::logic_error(
+        "TankDomain: the DMDA's ghosted box is not the owned box grown by "
+        "the ghost width");
+  }
+  std::vector<PetscInt> leaves;
+  std::vector<PetscSFNode> roots;
+  forEachCell(ghosted_, [&](int i, int j, int k) {
+    if (!inGrid(i, j, k) || owned_.contains(i, j, k)) return;
+    const std::array<int, 3> at{i, j, k};
+    std::array<int, 3> owner{};
+    IndexBox box;
+    for (std::size_t d = 0; d < 3; ++d) {
+      const auto above = std::upper_bound(first[d].begin(), first[d].end(), at[d]);
+      owner[d] = static_cast<int>(above - first[d].begin()) - 1;
+      box.start[d] = first[d][static_cast<std::size_t>(owner[d])];
+      box.size[d] = first[d][static_cast<std::size_t>(owner[d]) + 1] - box.start[d];
+    }
+    leaves.push_back(static_cast<PetscInt>(ghosted_.linearIndex(i, j, k)));
+    PetscSFNode root{};
+    root.rank = owner[0] + ranksPerAxis_[0] * (owner[1] + ranksPerAxis_[1] * owner[2]);
+    root.index = static_cast<PetscInt>(box.grown(ghostWidth_).linearIndex(i, j, k));
+    roots.push_back(root);
+  });
+  SLOSH6_PETSC(PetscSFCreate(comm_, ghostExchange_.out()));
+  SLOSH6_PETSC(PetscSFSetGraph(ghostExchange_.get(), static_cast<PetscInt>(ghosted_.count()),
+                               static_cast<PetscInt>(leaves.size()), leaves.data(),
+                               PETSC_COPY_VALUES, roots.data(), PETSC_COPY_VALUES));
+  SLOSH6_PETSC(PetscSFSetUp(ghostExchange_.get()));
+}
+
+void TankDomain::exchangeGhosts(double* values) const {
+  // Roots and leaves in the same array: the leaves (ghost cells) are never roots.
+  SLOSH6_PETSC(PetscSFBcastBegin(ghostExchange_.get(), MPIU_SCALAR, values, values, MPI_REPLACE));
+  SLOSH6_PETSC(PetscSFBcastEnd(ghostExchange_.get(), MPIU_SCALAR, values, values, MPI_REPLACE));
 }
 
 GhostedField::GhostedField(const TankDomain& domain, double value, OuterFill outer)
-    : domain_(&domain), field_(domain.ghosted(), value), outer_(outer) {
-  SLOSH6_PETSC(VecCreateSeqWithArray(PETSC_COMM_SELF, 1,
-                                     static_cast<PetscInt>(field_.values().size()),
-                                     field_.values().data(), wrapped_.out()));
-}
+    : domain_(&domain), field_(domain.ghosted(), value), outer_(outer) {}
 
 void GhostedField::updateGhosts() {
-  SLOSH6_PETSC(DMLocalToLocalBegin(domain_->dm(), wrapped_.get(), INSERT_VALUES, wrapped_.get()));
-  SLOSH6_PETSC(DMLocalToLocalEnd(domain_->dm(), wrapped_.get(), INSERT_VALUES, wrapped_.get()));
+  domain_->exchangeGhosts(field_.values().data());
   // Beyond the grid's outer boundary: the field's OuterFill rule.
   const IndexBox& g = field_.box();
   const auto& n = domain_->grid().n;
@@ -117,15 +167,23 @@ void GhostedField::updateGhosts() {
     a(i, j, k) =
         rule == OuterFill::Zero ? 0.0 : a(source(i, n[0]), source(j, n[1]), source(k, n[2]));
   };
+  // The part of a row over the grid's i range reads grid cells of one source row (a copy,
+  // or zeros); the ends beyond it, cell by cell.
+  const int inner0 = std::max(0, i0), inner1 = std::min(n[0], i1);
   for (int k = g.start[2]; k < g.start[2] + g.size[2]; ++k) {
     for (int j = g.start[1]; j < g.start[1] + g.size[1]; ++j) {
       const bool rowOutside = j < 0 || j >= n[1] || k < 0 || k >= n[2];
-      if (rowOutside) {
-        for (int i = i0; i < i1; ++i) copyNearest(i, j, k);
-        continue;
+      if (rowOutside && inner1 > inner0) {
+        double* row = &a(inner0, j, k);
+        if (rule == OuterFill::Zero) {
+          std::fill(row, row + (inner1 - inner0), 0.0);
+        } else {
+          const double* from = &a(inner0, source(j, n[1]), source(k, n[2]));
+          std::copy(from, from + (inner1 - inner0), row);
+        }
       }
-      for (int i = i0; i < std::min(0, i1); ++i) copyNearest(i, j, k);
-      for (int i = std::max(n[0], i0); i < i1; ++i) copyNearest(i, j, k);
+      for (int i = i0; i < inner0; ++i) copyNearest(i, j, k);
+      for (int i = std::max(inner1, i0); i < i1; ++i) copyNearest(i, j, k);
     }
   }
 }

@@ -7,10 +7,15 @@
  * A second DMDA with the same decomposition and a 7-point stencil carries the pressure
  * matrix (a width-3 box stencil would preallocate 343 entries a row).
  *
- * Fields live in our own storage (GhostedField: a Field3 over the rank's ghosted box); a
- * sequential PETSc Vec is wrapped around that storage so that ghost exchange is PETSc's
- * in-place DMLocalToLocal, without copies. Ghost cells beyond the grid's outer boundary
- * are not exchanged; they are filled by the field's OuterFill rule.
+ * Fields live in our own storage (GhostedField: a Field3 over the rank's ghosted box). The
+ * ghost exchange is one in-place broadcast of a PETSc star forest (PetscSF) built once:
+ * its roots are the entries of the rank's ghosted array, its leaves the ghost cells inside
+ * the grid, each tied to the entry of the owning rank's array that holds that cell (the
+ * DMDA's box-stencil neighbours, corners included). Only ghost cells move: PETSc's
+ * DMLocalToLocal on the same array also copied every owned cell onto itself, 2-5 % of a
+ * one-rank run of the rectangular tank at 32 x 16 x 32 and 64 x 32 x 64 cells. Ghost cells
+ * beyond the grid's outer boundary are not exchanged; they are filled by the field's
+ * OuterFill rule.
  *
  * Process grid (processGrid): of the arrangements px py pz = ranks whose shares hold at
  * least the ghost width, the one whose shares halve most often (up to maxHalvings, into
@@ -44,6 +49,9 @@ class TankDomain {
   TankDomain(MPI_Comm comm, const UniformGrid& grid, int ghostWidth, int unsplitAxis = -1);
 
   [[nodiscard]] DM dm() const { return dm_.get(); }
+  /// Fill the ghost cells inside the grid of an array over ghosted() from their owners
+  /// (collective).
+  void exchangeGhosts(double* values) const;
   /// DMDA with the same decomposition but a star stencil of width 1: the pressure
   /// operator's matrix and multigrid hierarchy.
   [[nodiscard]] DM pressureDm() const { return pressureDm_.get(); }
@@ -70,6 +78,9 @@ class TankDomain {
   DmHandle dm_;
   DmHandle pressureDm_;
   IndexBox owned_, ghosted_;
+  SfHandle ghostExchange_;
+
+  void createGhostExchange();
 };
 
 /// Halvings of the grid that processGrid tries to keep on every rank's share (the pressure
@@ -115,7 +126,6 @@ class GhostedField {
  private:
   const TankDomain* domain_;
   Field3<double> field_;
-  VecHandle wrapped_;
   OuterFill outer_;
 };
 

@@ -57,6 +57,7 @@ add_executable(slosh6_mpi_tests
   mpi/TestTankFlow.cpp
   mpi/TestTankValidation.cpp
   mpi/TestWallWetting.cpp
+  mpi/TestGhostExchange.cpp
   mpi/TestMomentumTransport.cpp
   mpi/TestCollectiveFailure.cpp
 )
