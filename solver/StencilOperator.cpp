@@ -46,7 +46,7 @@ PetscErrorCode shellDiagonal(Mat mat, Vec d) {
 
 StencilOperator::StencilOperator(MPI_Comm comm,
                                  const std::array<std::vector<PetscInt>, 3>& ownership)
-    : comm_(comm), ownership_(ownership) {
+    : comm_(comm), ownership_(ownership), exchange_(comm) {
   const std::array<PetscInt, 3> n = totalCells(ownership);
   SLOSH6_PETSC(DMDACreate3d(
       comm_, DM_BOUNDARY_GHOSTED, DM_BOUNDARY_GHOSTED, DM_BOUNDARY_GHOSTED, DMDA_STENCIL_STAR, n[0],
@@ -66,42 +66,89 @@ StencilOperator::StencilOperator(MPI_Comm comm,
   zeros_.assign(static_cast<std::size_t>(owned_.size[0]), 0.0);
   spanBegin_.assign(static_cast<std::size_t>(owned_.size[1]) * owned_.size[2], 0);
   spanEnd_.assign(spanBegin_.size(), owned_.size[0]);
-  createGhostScatter();
+  createPlaneExchange();
 }
 
-void StencilOperator::createGhostScatter() {
+PersistentRequests::PersistentRequests(MPI_Comm comm) {
+  MPI_Comm_dup(comm, &comm_);
+}
+
+PersistentRequests::~PersistentRequests() {
+  for (MPI_Request& r : requests_) {
+    if (r != MPI_REQUEST_NULL) MPI_Request_free(&r);
+  }
+  if (comm_ != MPI_COMM_NULL) MPI_Comm_free(&comm_);
+}
+
+void PersistentRequests::receive(double* buffer, int count, int from, int tag) {
+  MPI_Request request = MPI_REQUEST_NULL;
+  MPI_Recv_init(buffer, count, MPI_DOUBLE, from, tag, comm_, &request);
+  requests_.push_back(request);
+}
+
+void PersistentRequests::send(const double* buffer, int count, int to, int tag) {
+  MPI_Request request = MPI_REQUEST_NULL;
+  MPI_Send_init(buffer, count, MPI_DOUBLE, to, tag, comm_, &request);
+  requests_.push_back(request);
+}
+
+void PersistentRequests::start() {
+  MPI_Startall(static_cast<int>(requests_.size()), requests_.data());
+}
+
+void PersistentRequests::wait() {
+  MPI_Waitall(static_cast<int>(requests_.size()), requests_.data(), MPI_STATUSES_IGNORE);
+}
+
+void StencilOperator::createPlaneExchange() {
+  // This rank's position in the process grid (ranks numbered x fastest, as the DMDA's).
+  std::array<int, 3> at{}, ranks{};
+  for (std::size_t d = 0; d < 3; ++d) {
+    ranks[d] = static_cast<int>(ownership_[d].size());
+    for (PetscInt start = 0; start < owned_.start[d]; ++at[d]) {
+      start += ownership_[d][static_cast<std::size_t>(at[d])];
+    }
+  }
   const std::array<PetscInt, 3> n = totalCells(ownership_);
-  const IndexBox ghosted = owned_.grown(1);  // the DMDA's local box (ghosted boundaries)
-  std::vector<PetscInt> localIndices;
+  struct Neighbour {
+    int rank, face, count;
+    std::size_t sentAt;
+  };
+  std::vector<Neighbour> neighbours;
   for (int d = 0; d < 3; ++d) {
     const auto ud = static_cast<std::size_t>(d);
     for (int side : {0, 1}) {
-      const int plane = side == 0 ? owned_.start[ud] - 1 : owned_.start[ud] + owned_.size[ud];
-      if (plane < 0 || plane >= n[ud]) continue;
-      ghostPlane_[2 * ud + static_cast<std::size_t>(side)] =
-          static_cast<std::ptrdiff_t>(localIndices.size());
-      IndexBox box = owned_;
-      box.start[ud] = plane;
-      box.size[ud] = 1;
-      forEachCell(box, [&](int i, int j, int k) {
-        localIndices.push_back(static_cast<PetscInt>(ghosted.linearIndex(i, j, k)));
-      });
+      const int across = side == 0 ? owned_.start[ud] - 1 : owned_.start[ud] + owned_.size[ud];
+      if (across < 0 || across >= n[ud]) continue;
+      std::array<int, 3> other = at;
+      other[ud] += side == 0 ? -1 : 1;
+      IndexBox plane = owned_;  // this rank's cells next to the neighbour
+      plane.start[ud] = side == 0 ? owned_.start[ud] : across - 1;
+      plane.size[ud] = 1;
+      const int face = 2 * d + side;
+      ghostPlane_[static_cast<std::size_t>(face)] = static_cast<std::ptrdiff_t>(received_.size());
+      received_.resize(received_.size() + plane.count());
+      neighbours.push_back({other[0] + ranks[0] * (other[1] + ranks[1] * other[2]), face,
+                            static_cast<int>(plane.count()), sentFrom_.size()});
+      forEachCell(plane,
+                  [&](int i, int j, int k) { sentFrom_.push_back(owned_.linearIndex(i, j, k)); });
     }
   }
-  const auto count = static_cast<PetscInt>(localIndices.size());
-  SLOSH6_PETSC(VecCreateSeq(PETSC_COMM_SELF, count, ghost_.out()));
-  if (count == 0) return;  // one rank: no neighbours
-  ISLocalToGlobalMapping map = nullptr;
-  SLOSH6_PETSC(DMGetLocalToGlobalMapping(dm_.get(), &map));
-  std::vector<PetscInt> globalIndices(localIndices.size());
-  SLOSH6_PETSC(ISLocalToGlobalMappingApply(map, count, localIndices.data(), globalIndices.data()));
-  IsHandle from;
-  SLOSH6_PETSC(
-      ISCreateGeneral(PETSC_COMM_SELF, count, globalIndices.data(), PETSC_COPY_VALUES, from.out()));
-  VecHandle layout;
-  SLOSH6_PETSC(DMCreateGlobalVector(dm_.get(), layout.out()));
-  SLOSH6_PETSC(
-      VecScatterCreate(layout.get(), from.get(), ghost_.get(), nullptr, ghostScatter_.out()));
+  sent_.resize(sentFrom_.size());
+  // The plane across this rank's face 2 d + side is the neighbour's next to its face
+  // 2 d + (1 - side), sent with that face as the tag.
+  for (const Neighbour& nb : neighbours) {
+    exchange_.receive(received_.data() + ghostPlane_[static_cast<std::size_t>(nb.face)], nb.count,
+                      nb.rank, nb.face ^ 1);
+  }
+  for (const Neighbour& nb : neighbours) {
+    exchange_.send(sent_.data() + nb.sentAt, nb.count, nb.rank, nb.face);
+  }
+}
+
+void StencilOperator::packPlanes(Vec x) const {
+  const VecReadArray in(x);
+  for (std::size_t c = 0; c < sentFrom_.size(); ++c) sent_[c] = in.data()[sentFrom_[c]];
 }
 
 std::array<std::vector<PetscInt>, 3> StencilOperator::coarseOwnership(int minCells) const {
@@ -223,14 +270,13 @@ void StencilOperator::sweep(Vec x, Out&& out) const {
 
 template <class Add>
 void StencilOperator::addAcrossRanks(Add&& add) const {
-  const VecReadArray across(ghost_.get());
   const std::ptrdiff_t m = owned_.size[0], n = owned_.size[1], p = owned_.size[2], up = m * n;
   // Face 2 d + side: the ghost plane's values times the coefficients of the owned box's
   // faces there, subtracted from (A x) of the cells inside.
   for (int f = 0; f < 6; ++f) {
     const std::ptrdiff_t at = ghostPlane_[static_cast<std::size_t>(f)];
     if (at < 0) continue;
-    const double* g = across.data() + at;
+    const double* g = received_.data() + at;
     const bool high = f % 2 == 1;
     if (f / 2 == 0) {  // x: one value per row (j, k)
       for (std::ptrdiff_t r = 0; r < n * p; ++r) {
@@ -260,13 +306,14 @@ template <class Out, class Add>
 void StencilOperator::apply(Vec x, Out&& out, Add&& add) const {
   // The neighbours' planes travel while the owned rows are swept with zeros in their
   // place; their terms are added once they have arrived.
-  if (ghostScatter_) {
-    SLOSH6_PETSC(
-        VecScatterBegin(ghostScatter_.get(), x, ghost_.get(), INSERT_VALUES, SCATTER_FORWARD));
+  if (exchange_.empty()) {
+    sweep(x, out);
+    return;
   }
+  packPlanes(x);
+  exchange_.start();
   sweep(x, out);
-  if (!ghostScatter_) return;
-  SLOSH6_PETSC(VecScatterEnd(ghostScatter_.get(), x, ghost_.get(), INSERT_VALUES, SCATTER_FORWARD));
+  exchange_.wait();
   addAcrossRanks(add);
 }
 

@@ -9,10 +9,14 @@
  * product reads 5 numbers per cell (three face arrays, the diagonal, x; y written) instead
  * of AIJ's 7 values, 7 column indices and a row pointer: about half the memory traffic of
  * the solve's dominant kernel. The product reads x where it lies, in the global vector; the
- * neighbours across the rank's faces come from a scatter of those planes alone (nothing
- * on one rank), which travels while the owned cells are swept (the cross-rank terms added
- * once it has arrived), and a row's cells outside its span of coupled cells (solid cells
- * around a curved tank) take the diagonal alone.
+ * neighbours across the rank's faces come as those planes alone (nothing on one rank), by
+ * persistent MPI requests set up once (PlaneExchange), and travel while the owned cells are
+ * swept (the cross-rank terms added once they have arrived); a row's cells outside its span
+ * of coupled cells (solid cells around a curved tank) take the diagonal alone. (A PETSc
+ * VecScatter of the same planes cost about 3 us per exchange in its start, packing and
+ * completion; with the requests, box 32 x 16 x 32 on two ranks, four interleaved pairs:
+ * pressure phase 2.67 -> 2.56 ms per step, and 3.06 -> 2.93 in a slower hour of this
+ * machine; results bitwise the same.)
  *
  * Coarse levels (piecewise-constant prolongation P, children 2I, 2I+1 along each axis)
  * come from the level above by the Galerkin product, which for this stencil is again a
@@ -24,6 +28,8 @@
  * (ghosted boundaries, star stencil, width 1) whose ownership ranges are half the finer
  * level's, so that a cell's children are all on its rank.
  */
+#include <mpi.h>
+
 #include <array>
 #include <vector>
 
@@ -31,6 +37,27 @@
 #include "Petsc.hpp"
 
 namespace slosh6 {
+
+/// Persistent point-to-point requests (MPI_Recv_init / MPI_Send_init) on a duplicate of a
+/// communicator, so that their tags meet no other messages; requests and duplicate freed
+/// with the object. The buffers must outlive it and stay in place.
+class PersistentRequests {
+ public:
+  explicit PersistentRequests(MPI_Comm comm);
+  PersistentRequests(const PersistentRequests&) = delete;
+  PersistentRequests& operator=(const PersistentRequests&) = delete;
+  ~PersistentRequests();
+  void receive(double* buffer, int count, int from, int tag);
+  void send(const double* buffer, int count, int to, int tag);
+  [[nodiscard]] bool empty() const { return requests_.empty(); }
+  /// Start every request / wait until all of them have completed.
+  void start();
+  void wait();
+
+ private:
+  MPI_Comm comm_ = MPI_COMM_NULL;
+  std::vector<MPI_Request> requests_;
+};
 
 class StencilOperator {
  public:
@@ -85,7 +112,7 @@ class StencilOperator {
   /// The stencil on the owned cells row by row (i fastest), zero across the owned box.
   template <class Out>
   void sweep(Vec x, Out&& out) const;
-  /// The terms of the ghost planes (ghost_ filled): add(c, -a_f x_ghost) per face f.
+  /// The terms of the ghost planes (received_ filled): add(c, -a_f x_ghost) per face f.
   template <class Add>
   void addAcrossRanks(Add&& add) const;
   [[nodiscard]] std::size_t faceIndex(int d, int i, int j, int k) const;
@@ -95,9 +122,12 @@ class StencilOperator {
     const double *x, *y, *z;
   };
   [[nodiscard]] RowFaces rowFaces(std::ptrdiff_t j, std::ptrdiff_t k) const;
-  /// The scatter of x's values on the neighbouring ranks' cells across the owned box's
-  /// faces into ghost_, plane by plane (ghostPlane_).
-  void createGhostScatter();
+  /// The persistent requests that bring x's values on the neighbouring ranks' cells
+  /// across the owned box's faces into received_, plane by plane (ghostPlane_), and send
+  /// this rank's planes to them (tag 2 d + side of the sending rank's face).
+  void createPlaneExchange();
+  /// This rank's planes of x next to its neighbours, into sent_.
+  void packPlanes(Vec x) const;
 
   MPI_Comm comm_;
   std::array<std::vector<PetscInt>, 3> ownership_;
@@ -106,11 +136,13 @@ class StencilOperator {
   std::array<std::vector<double>, 3> face_;
   std::vector<double> excess_, diagonal_;
   std::vector<int> spanBegin_, spanEnd_;  ///< per row (j, k) of the owned box
-  /// Offset in ghost_ of the plane across face 2 d + side, or -1 where that face is the
+  /// Offset in received_ of the plane across face 2 d + side, or -1 where that face is the
   /// grid's boundary (no neighbour: the face's coefficients are 0). Planes: i fastest.
   std::array<std::ptrdiff_t, 6> ghostPlane_{-1, -1, -1, -1, -1, -1};
-  VecHandle ghost_;
-  VecScatterHandle ghostScatter_;
+  mutable std::vector<double> received_;  ///< written by the exchange's receives
+  mutable std::vector<double> sent_;      ///< the planes sent, face after face
+  std::vector<std::ptrdiff_t> sentFrom_;  ///< each sent value's position in the owned box
+  mutable PersistentRequests exchange_;   ///< receives, then sends
   std::vector<double> zeros_;  ///< a row of zeros, read in place of planes beyond the boundary
 };
 
