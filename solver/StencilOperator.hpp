@@ -10,7 +10,7 @@
  * of AIJ's 7 values, 7 column indices and a row pointer: about half the memory traffic of
  * the solve's dominant kernel. The product reads x where it lies, in the global vector; the
  * neighbours across the rank's faces come as those planes alone (nothing on one rank), by
- * persistent MPI requests set up once (PlaneExchange), and travel while the owned cells are
+ * persistent MPI requests set up once (PersistentRequests), and travel while the owned cells are
  * swept (the cross-rank terms added once they have arrived); a row's cells outside its span
  * of coupled cells (solid cells around a curved tank) take the diagonal alone. (A PETSc
  * VecScatter of the same planes cost about 3 us per exchange in its start, packing and
