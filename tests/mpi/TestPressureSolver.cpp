@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 #include "FlowFields.hpp"
 #include "PressureSolver.hpp"
@@ -227,6 +228,38 @@ TEST(PressureSolver, AlgebraicMultigridOnRequest) {
   EXPECT_LE(hypre.iterations, 2 * geometric.iterations);
   EXPECT_EQ(hypre.rebuildFactor, 1.5);
 #endif
+}
+
+/// The message of the PetscFailure that building a solver on an open box throws with the
+/// PETSc option `name` set to `value` (the option removed afterwards), or "" if none.
+std::string failureWith(const char* name, const char* value) {
+  const TankDomain domain(MPI_COMM_WORLD, cube(16), 3);
+  GhostedField volume(domain);
+  std::array<GhostedField, 3> apertures{GhostedField(domain), GhostedField(domain),
+                                        GhostedField(domain)};
+  openBox(domain, volume, apertures);
+  SLOSH6_PETSC(PetscOptionsSetValue(nullptr, name, value));
+  std::string message;
+  try {
+    const PressureSolver solver(domain, volume, apertures, 1e-8, 1.0);
+  } catch (const PetscFailure& e) {
+    message = e.what();
+  }
+  SLOSH6_PETSC(PetscOptionsClearValue(nullptr, name));
+  return message;
+}
+
+TEST(PressureSolver, RejectsMultigridOptionsOutOfRange) {
+  // Each message names the option and the value given.
+  const std::string cycles = failureWith("-pressure_mg_w_cycle_min_cells", "-1");
+  EXPECT_NE(cycles.find("-pressure_mg_w_cycle_min_cells"), std::string::npos) << cycles;
+  EXPECT_NE(cycles.find("-1"), std::string::npos) << cycles;
+  const std::string scale = failureWith("-pressure_mg_correction_scale", "5");
+  EXPECT_NE(scale.find("-pressure_mg_correction_scale"), std::string::npos) << scale;
+  const std::string operators = failureWith("-pressure_mg_operators", "dense");
+  EXPECT_NE(operators.find("'dense'"), std::string::npos) << operators;
+  // In range: no failure.
+  EXPECT_EQ(failureWith("-pressure_mg_w_cycle_min_cells", "0"), "");
 }
 
 }  // namespace
