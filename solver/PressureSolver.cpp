@@ -294,10 +294,9 @@ void PressureSolver::setCycleIndices(PC pc) const {
   // W-cycles, and a single recursion below the levels of fewer than the set number of
   // cells (every level halves the grid along each axis).
   SLOSH6_PETSC(PCMGSetCycleType(pc, PC_MG_CYCLE_W));
-  PetscInt minCells = wCycleMinCells;
-  PetscBool given = PETSC_FALSE;
+  PetscInt minCells = wCycleMinCells;  // unchanged unless the option is given
   SLOSH6_PETSC(
-      PetscOptionsGetInt(nullptr, "pressure_", "-mg_w_cycle_min_cells", &minCells, &given));
+      PetscOptionsGetInt(nullptr, "pressure_", "-mg_w_cycle_min_cells", &minCells, nullptr));
   if (minCells < 0) {
     throw PetscFailure("PETSc option -pressure_mg_w_cycle_min_cells must be >= 0, got " +
                        std::to_string(minCells));

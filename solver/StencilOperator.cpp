@@ -4,6 +4,7 @@
 #include <numeric>
 
 #include "FlowFields.hpp"
+#include "TankDomain.hpp"
 
 namespace slosh6 {
 namespace {
@@ -101,7 +102,7 @@ void PersistentRequests::wait() {
 }
 
 void StencilOperator::createPlaneExchange() {
-  // This rank's position in the process grid (ranks numbered x fastest, as the DMDA's).
+  // This rank's position in the process grid.
   std::array<int, 3> at{}, ranks{};
   for (std::size_t d = 0; d < 3; ++d) {
     ranks[d] = static_cast<int>(ownership_[d].size());
@@ -128,8 +129,8 @@ void StencilOperator::createPlaneExchange() {
       const int face = 2 * d + side;
       ghostPlane_[static_cast<std::size_t>(face)] = static_cast<std::ptrdiff_t>(received_.size());
       received_.resize(received_.size() + plane.count());
-      neighbours.push_back({other[0] + ranks[0] * (other[1] + ranks[1] * other[2]), face,
-                            static_cast<int>(plane.count()), sentFrom_.size()});
+      neighbours.push_back(
+          {dmdaRank(other, ranks), face, static_cast<int>(plane.count()), sentFrom_.size()});
       forEachCell(plane,
                   [&](int i, int j, int k) { sentFrom_.push_back(owned_.linearIndex(i, j, k)); });
     }

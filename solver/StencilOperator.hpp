@@ -10,9 +10,10 @@
  * of AIJ's 7 values, 7 column indices and a row pointer: about half the memory traffic of
  * the solve's dominant kernel. The product reads x where it lies, in the global vector; the
  * neighbours across the rank's faces come as those planes alone (nothing on one rank), by
- * persistent MPI requests set up once (PersistentRequests), and travel while the owned cells are
- * swept (the cross-rank terms added once they have arrived); a row's cells outside its span
- * of coupled cells (solid cells around a curved tank) take the diagonal alone. (A PETSc
+ * persistent MPI requests set up once (PersistentRequests), and travel while the owned
+ * cells are swept (the cross-rank terms added once they have arrived); a row's cells
+ * outside its span of coupled cells (solid cells around a curved tank) take the diagonal
+ * alone. (A PETSc
  * VecScatter of the same planes cost about 3 us per exchange in its start, packing and
  * completion; with the requests, box 32 x 16 x 32 on two ranks, four interleaved pairs:
  * pressure phase 2.67 -> 2.56 ms per step, and 3.06 -> 2.93 in a slower hour of this

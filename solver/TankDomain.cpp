@@ -94,8 +94,8 @@ TankDomain::TankDomain(MPI_Comm comm, const UniformGrid& grid, int ghostWidth, i
 }
 
 void TankDomain::createGhostExchange() {
-  // Every rank's owned box from the ownership ranges (ranks numbered x fastest, as the
-  // DMDA's), grown by the ghost width: its ghosted box (ghosted boundaries on every side).
+  // Every rank's owned box from the ownership ranges, grown by the ghost width: its
+  // ghosted box (ghosted boundaries on every side).
   std::array<std::vector<int>, 3> first;
   const PetscInt* ranges[3] = {nullptr, nullptr, nullptr};
   SLOSH6_PETSC(DMDAGetOwnershipRanges(dm_.get(), &ranges[0], &ranges[1], &ranges[2]));
@@ -126,7 +126,7 @@ void TankDomain::createGhostExchange() {
     }
     leaves.push_back(static_cast<PetscInt>(ghosted_.linearIndex(i, j, k)));
     PetscSFNode root{};
-    root.rank = owner[0] + ranksPerAxis_[0] * (owner[1] + ranksPerAxis_[1] * owner[2]);
+    root.rank = dmdaRank(owner, ranksPerAxis_);
     root.index = static_cast<PetscInt>(box.grown(ghostWidth_).linearIndex(i, j, k));
     roots.push_back(root);
   });

@@ -93,6 +93,12 @@ inline constexpr int coarsestHalvedCells = 2;
 std::array<int, 3> processGrid(const std::array<int, 3>& n, int ranks, int minShare,
                                int unsplitAxis);
 
+/// The number of the rank at position `at` of a process grid of `ranks` ranks per axis,
+/// x fastest (DMDACreate3d's numbering).
+[[nodiscard]] inline int dmdaRank(const std::array<int, 3>& at, const std::array<int, 3>& ranks) {
+  return at[0] + ranks[0] * (at[1] + ranks[1] * at[2]);
+}
+
 /// What ghost cells beyond the grid's outer boundary hold.
 enum class OuterFill {
   Nearest,  ///< a copy of the nearest cell of the grid (p, properties)
