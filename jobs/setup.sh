@@ -51,6 +51,15 @@ slosh6_build() {
 
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
 export OMPI_MCA_rmaps_base_oversubscribe=1
+# OpenMPI's shared-memory transport (btl vader), unless the caller chose otherwise: every
+# message by copy through shared memory, up to 32 KB in one fragment. Its defaults send
+# messages above 4 KB by a single copy between the processes (CMA, process_vm_readv),
+# which on a virtual machine costs about 10 us a message: a ghost exchange of one field
+# on two ranks took 16.9 us at 32 x 16 x 32 cells (12 KB a side) and 41.5 us at
+# 64 x 32 x 64 (48 KB), against 4.8 and 17.9 us with these settings (README, "Measured
+# figures"). Ranks on other nodes are not concerned.
+export OMPI_MCA_btl_vader_single_copy_mechanism=${OMPI_MCA_btl_vader_single_copy_mechanism:-none}
+export OMPI_MCA_btl_vader_eager_limit=${OMPI_MCA_btl_vader_eager_limit:-32768}
 
 slosh6_install_packages
 slosh6_find_python

@@ -216,6 +216,12 @@ void PressureSolver::setupGalerkinMultigrid(PC pc, int levels) {
   SLOSH6_PETSC(PCSetType(pc, PCMG));
   SLOSH6_PETSC(PCMGSetLevels(pc, levels, nullptr));
   SLOSH6_PETSC(PCMGSetGalerkin(pc, PC_MG_GALERKIN_BOTH));
+  // The products by PETSc's all-at-once algorithm: its default ("scalable") adds the
+  // contributions of other ranks to a coarse entry by MatSetValues(ADD_VALUES) and the
+  // assembly, in the order their messages arrive (MPI_Waitsome). Where a coarse cell's
+  // children lie on three or more ranks (the 5-cell coarsest level of 10-cell shares on a
+  // 2 x 2 process grid) that order, and so the entry's round-off, changed from run to run.
+  defaultOption("-matptap_via", "allatonce");
   SLOSH6_PETSC(MatDuplicate(matrix_.get(), MAT_DO_NOT_COPY_VALUES, smootherMatrix_.out()));
   // The finest level's smoother gets a copy of the matrix without the null space: CG
   // removes the constant once per iteration, from the preconditioned residual, and the

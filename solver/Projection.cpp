@@ -17,7 +17,7 @@ Projection::Projection(const TankDomain& domain, const FlowFields& fields, doubl
 ProjectionResult Projection::project(FlowFields& fields, FaceFields& uStar, double dt) {
   const double h = domain_.grid().h;
   const IndexBox& owned = domain_.owned();
-  for (GhostedField& f : uStar) f.updateGhosts();
+  GhostedField::updateGhosts(uStar);
   // beta = A/rho_f wherever the face densities are known (two layers of ghosts), so that
   // the operator's off-rank coefficients need no exchange.
   const IndexBox inner = faceDensityRegion(domain_);
@@ -52,7 +52,7 @@ ProjectionResult Projection::project(FlowFields& fields, FaceFields& uStar, doub
       u(i, j, k) = star(i, j, k) - dt * gradient / rhoFace(i, j, k);
     });
   }
-  for (GhostedField& f : fields.u) f.updateGhosts();
+  GhostedField::updateGhosts(fields.u);
   const Array3<const double> volume = fields.volume.view();
   forEachNetOutflow(fields.u, fields.aperture, owned, [&](int i, int j, int k, double outflow) {
     const double v = volume(i, j, k);

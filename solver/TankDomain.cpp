@@ -137,18 +137,41 @@ void TankDomain::createGhostExchange() {
   SLOSH6_PETSC(PetscSFSetUp(ghostExchange_.get()));
 }
 
-void TankDomain::exchangeGhosts(double* values) const {
-  // Roots and leaves in the same array: the leaves (ghost cells) are never roots.
-  SLOSH6_PETSC(PetscSFBcastBegin(ghostExchange_.get(), MPIU_SCALAR, values, values, MPI_REPLACE));
-  SLOSH6_PETSC(PetscSFBcastEnd(ghostExchange_.get(), MPIU_SCALAR, values, values, MPI_REPLACE));
+void TankDomain::exchangeGhosts(std::span<double* const> arrays) const {
+  // Roots and leaves in the same array: the leaves (ghost cells) are never roots. One star
+  // forest may carry several broadcasts at once, on distinct arrays.
+  for (double* values : arrays) {
+    SLOSH6_PETSC(PetscSFBcastBegin(ghostExchange_.get(), MPIU_SCALAR, values, values, MPI_REPLACE));
+  }
+  for (double* values : arrays) {
+    SLOSH6_PETSC(PetscSFBcastEnd(ghostExchange_.get(), MPIU_SCALAR, values, values, MPI_REPLACE));
+  }
 }
 
 GhostedField::GhostedField(const TankDomain& domain, double value, OuterFill outer)
     : domain_(&domain), field_(domain.ghosted(), value), outer_(outer) {}
 
 void GhostedField::updateGhosts() {
-  domain_->exchangeGhosts(field_.values().data());
-  // Beyond the grid's outer boundary: the field's OuterFill rule.
+  double* const values = field_.values().data();
+  domain_->exchangeGhosts({&values, 1});
+  fillOuterFrame();
+}
+
+void GhostedField::updateGhosts(std::span<GhostedField> fields) {
+  if (fields.empty()) return;
+  std::vector<double*> arrays;
+  arrays.reserve(fields.size());
+  for (GhostedField& field : fields) {
+    if (field.domain_ != fields[0].domain_) {
+      throw std::invalid_argument("GhostedField::updateGhosts: fields of different domains");
+    }
+    arrays.push_back(field.field_.values().data());
+  }
+  fields[0].domain_->exchangeGhosts(arrays);
+  for (GhostedField& field : fields) field.fillOuterFrame();
+}
+
+void GhostedField::fillOuterFrame() {
   const IndexBox& g = field_.box();
   const auto& n = domain_->grid().n;
   const int i0 = g.start[0], i1 = g.start[0] + g.size[0];
@@ -163,27 +186,27 @@ void GhostedField::updateGhosts() {
     if (rule == OuterFill::Mirror) return i < 0 ? -1 - i : (i >= cells ? 2 * cells - 1 - i : i);
     return std::clamp(i, 0, cells - 1);
   };
-  const auto copyNearest = [&](int i, int j, int k) {
-    a(i, j, k) =
-        rule == OuterFill::Zero ? 0.0 : a(source(i, n[0]), source(j, n[1]), source(k, n[2]));
-  };
-  // The part of a row over the grid's i range reads grid cells of one source row (a copy,
-  // or zeros); the ends beyond it, cell by cell.
+  // Row by row: a row's ghosts take the cells of one source row (itself inside the grid),
+  // its part over the grid's i range as one copy, its ends beyond it cell by cell.
   const int inner0 = std::max(0, i0), inner1 = std::min(n[0], i1);
+  const auto width = static_cast<std::size_t>(i1 - i0);
   for (int k = g.start[2]; k < g.start[2] + g.size[2]; ++k) {
     for (int j = g.start[1]; j < g.start[1] + g.size[1]; ++j) {
       const bool rowOutside = j < 0 || j >= n[1] || k < 0 || k >= n[2];
-      if (rowOutside && inner1 > inner0) {
-        double* row = &a(inner0, j, k);
-        if (rule == OuterFill::Zero) {
-          std::fill(row, row + (inner1 - inner0), 0.0);
+      double* row = &a(i0, j, k);  // row[i - i0] = a(i, j, k)
+      if (rule == OuterFill::Zero) {
+        if (rowOutside) {
+          std::fill(row, row + width, 0.0);
         } else {
-          const double* from = &a(inner0, source(j, n[1]), source(k, n[2]));
-          std::copy(from, from + (inner1 - inner0), row);
+          std::fill(row, row + (inner0 - i0), 0.0);
+          std::fill(row + (inner1 - i0), row + width, 0.0);
         }
+        continue;
       }
-      for (int i = i0; i < inner0; ++i) copyNearest(i, j, k);
-      for (int i = std::max(inner1, i0); i < i1; ++i) copyNearest(i, j, k);
+      const double* from = &a(i0, source(j, n[1]), source(k, n[2]));
+      if (rowOutside) std::copy(from + (inner0 - i0), from + (inner1 - i0), row + (inner0 - i0));
+      for (int i = i0; i < inner0; ++i) row[i - i0] = from[source(i, n[0]) - i0];
+      for (int i = inner1; i < i1; ++i) row[i - i0] = from[source(i, n[0]) - i0];
     }
   }
 }

@@ -36,6 +36,7 @@
 #include <mpi.h>
 
 #include <array>
+#include <span>
 
 #include "Array3.hpp"
 #include "Petsc.hpp"
@@ -49,9 +50,10 @@ class TankDomain {
   TankDomain(MPI_Comm comm, const UniformGrid& grid, int ghostWidth, int unsplitAxis = -1);
 
   [[nodiscard]] DM dm() const { return dm_.get(); }
-  /// Fill the ghost cells inside the grid of an array over ghosted() from their owners
-  /// (collective).
-  void exchangeGhosts(double* values) const;
+  /// Fill the ghost cells inside the grid of arrays over ghosted() from their owners
+  /// (collective): every array's messages are in flight together, so that their latencies
+  /// overlap.
+  void exchangeGhosts(std::span<double* const> arrays) const;
   /// DMDA with the same decomposition but a star stencil of width 1: the pressure
   /// operator's matrix and multigrid hierarchy.
   [[nodiscard]] DM pressureDm() const { return pressureDm_.get(); }
@@ -124,12 +126,18 @@ class GhostedField {
   [[nodiscard]] const Field3<double>& field() const { return field_; }
   /// Fill the ghost frame from the neighbouring ranks and the outer boundary.
   void updateGhosts();
+  /// The same for fields of one domain at once, their exchanges in flight together (the
+  /// three components of a face field: one latency instead of three).
+  static void updateGhosts(std::span<GhostedField> fields);
   /// Copy the owned part into / out of a global DMDA vector.
   void toGlobal(Vec global) const;
   void fromGlobal(Vec global);
   void fill(double value) { std::fill(field_.values().begin(), field_.values().end(), value); }
 
  private:
+  /// The ghosts beyond the grid's outer boundary, by the OuterFill rule.
+  void fillOuterFrame();
+
   const TankDomain* domain_;
   Field3<double> field_;
   OuterFill outer_;

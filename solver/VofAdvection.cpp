@@ -16,7 +16,9 @@ void VofAdvection::advance(FlowFields& f, double dt, long step) {
     const auto a = static_cast<std::size_t>(axis);
     plic::advectSweep(f.c.view(), cc_.view(), f.u[a].view(), f.aperture[a].view(), f.volume.view(),
                       axis, dt, h, owned);
-    f.c.updateGhosts();
+    // The next sweep reads the ghosts; after the last, the compression and the clipping
+    // read and write owned cells alone, and the exchange below follows them.
+    if (s < 2) f.c.updateGhosts();
   }
   const double courant = dt / h;
   forEachCell(owned, [&](int i, int j, int k) {

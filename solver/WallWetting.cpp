@@ -97,7 +97,7 @@ WallWetting::WallWetting(const TankDomain& domain, const GhostedField& volume, d
     for (std::size_t d = 0; d < 3; ++d) wallNormal_[d](i, j, k) = n[static_cast<Eigen::Index>(d)];
   });
   isWall_.updateGhosts();
-  for (GhostedField& n : wallNormal_) n.updateGhosts();
+  GhostedField::updateGhosts(wallNormal_);
   const IndexBox& ghosted = domain.ghosted();
   // The owned solid cells of the layers and their nearest wall cells.
   for (const auto& cells : layer_) {
@@ -208,7 +208,7 @@ void WallWetting::findPlanes(const GhostedField& c) {
           plane_[3](a, b, e) = plane->alpha - plane->normal.dot(d);
         });
   });
-  for (GhostedField& p : plane_) p.updateGhosts();
+  GhostedField::updateGhosts(plane_);
 }
 
 void WallWetting::imposeAngle(GhostedField& c) const {

@@ -70,6 +70,12 @@ foreach(ranks 1 2)
   set_tests_properties(mpi_solver_${ranks}_ranks PROPERTIES LABELS mpi TIMEOUT 600
                        ENVIRONMENT "${SLOSH6_MPI_ENV}")
 endforeach()
+# Repeatability where a coarse multigrid cell has children on 3 and 4 ranks (2 x 2 grid).
+add_test(NAME mpi_solver_repeat_4_ranks
+         COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} 4 --oversubscribe
+                 $<TARGET_FILE:slosh6_mpi_tests> --gtest_filter=PressureSolver.SolutionRepeatsBitwise)
+set_tests_properties(mpi_solver_repeat_4_ranks PROPERTIES LABELS mpi TIMEOUT 300
+                     ENVIRONMENT "${SLOSH6_MPI_ENV}")
 # Validation of the CFD solver against theory at CI resolution (2 ranks, one test each).
 foreach(case RectangularTankSloshFrequencyAndMomentumBalance CylinderSloshFrequencyMatchesSp106
              StaticDropLaplacePressure ZeroGravityMeniscusMeetsTheContactAngle

@@ -1,11 +1,13 @@
 // GhostedField::updateGhosts: every ghost cell of the rank's box holds the value of the
 // cell it stands for - inside the grid the owning rank's (edges and corners of the box
 // stencil included), beyond the grid the nearest grid cell's (OuterFill::Nearest) - on
-// any rank count, and with the cut across each axis in turn.
+// any rank count, and with the cut across each axis in turn; and so for several fields
+// exchanged in one call (GhostedField::updateGhosts of a span), each by its own outer rule.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <array>
+#include <stdexcept>
 
 #include "FlowFields.hpp"
 
@@ -36,6 +38,56 @@ void expectEveryGhostFromItsCell(const std::array<int, 3>& n, int unsplitAxis, i
     if (field(i, j, k) != expected) ++wrong;
   });
   EXPECT_EQ(wrong, 0);
+}
+
+/// The grid cell whose value ghost index i takes along an axis of `cells` cells.
+int sourceCell(int i, int cells, OuterFill rule) {
+  if (rule == OuterFill::Mirror) return i < 0 ? -1 - i : (i >= cells ? 2 * cells - 1 - i : i);
+  return std::clamp(i, 0, cells - 1);
+}
+
+TEST(GhostExchange, FieldsTogetherHoldTheirCellsByTheirRules) {
+  // Three fields in one call, each labelled apart and with another outer rule: the
+  // exchanges in flight together must not mix their arrays.
+  UniformGrid grid;
+  grid.n = {16, 8, 8};
+  grid.h = 0.1;
+  constexpr int ghostWidth = 3;
+  const TankDomain domain(MPI_COMM_WORLD, grid, ghostWidth, 1);
+  constexpr std::array<OuterFill, 3> rules{OuterFill::Nearest, OuterFill::Mirror, OuterFill::Zero};
+  constexpr double apart = 1e6;  // labels of field f: label + f * apart, all distinct
+  std::array<GhostedField, 3> fields{GhostedField(domain, -1.0, rules[0]),
+                                     GhostedField(domain, -1.0, rules[1]),
+                                     GhostedField(domain, -1.0, rules[2])};
+  for (std::size_t f = 0; f < fields.size(); ++f) {
+    forEachCell(domain.owned(), [&](int i, int j, int k) {
+      fields[f](i, j, k) = label(i, j, k) + static_cast<double>(f) * apart;
+    });
+  }
+  GhostedField::updateGhosts(fields);
+  const std::array<int, 3>& n = grid.n;
+  for (std::size_t f = 0; f < fields.size(); ++f) {
+    int wrong = 0;
+    forEachCell(domain.ghosted(), [&](int i, int j, int k) {
+      double expected = 0.0;
+      if (rules[f] != OuterFill::Zero || domain.inGrid(i, j, k)) {
+        expected = label(sourceCell(i, n[0], rules[f]), sourceCell(j, n[1], rules[f]),
+                         sourceCell(k, n[2], rules[f])) +
+                   static_cast<double>(f) * apart;
+      }
+      if (fields[f](i, j, k) != expected) ++wrong;
+    });
+    EXPECT_EQ(wrong, 0) << "field " << f;
+  }
+}
+
+TEST(GhostExchange, FieldsOfDifferentDomainsAreRefused) {
+  UniformGrid grid;
+  grid.n = {16, 8, 8};
+  grid.h = 0.1;
+  const TankDomain first(MPI_COMM_WORLD, grid, 3), second(MPI_COMM_WORLD, grid, 3);
+  std::array<GhostedField, 2> fields{GhostedField(first), GhostedField(second)};
+  EXPECT_THROW(GhostedField::updateGhosts(fields), std::invalid_argument);
 }
 
 TEST(GhostExchange, EveryGhostHoldsItsCell) {

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "FlowFields.hpp"
 #include "PressureSolver.hpp"
@@ -198,6 +199,55 @@ TEST(PressureSolver, IterationsDoNotGrowWithTheGridInASolidShell) {
   const int coarse = sphereIterations(16);
   const int fine = sphereIterations(64);
   EXPECT_LE(fine, coarse + 1);
+}
+
+/// p on the owned cells (i fastest) of a fresh solver in the open box of n cells across:
+/// liquid below z = 0.5, gas above, the face coefficients varying smoothly by up to 50 %
+/// besides (so that no two terms of a coarse-operator sum are equal and their order shows).
+std::vector<double> openBoxSolution(int n) {
+  const TankDomain domain(MPI_COMM_WORLD, cube(n), 3);
+  const UniformGrid& grid = domain.grid();
+  GhostedField volume(domain), b(domain), p(domain);
+  std::array<GhostedField, 3> apertures{GhostedField(domain), GhostedField(domain),
+                                        GhostedField(domain)};
+  std::array<GhostedField, 3> beta{GhostedField(domain), GhostedField(domain),
+                                   GhostedField(domain)};
+  openBox(domain, volume, apertures);
+  forEachCell(domain.ghosted(), [&](int i, int j, int k) {
+    for (std::size_t d = 0; d < 3; ++d) {
+      const Vec3 x = grid.faceCentre(static_cast<int>(d), i, j, k);
+      const double variation = 1.0 + 0.5 * std::sin(7.0 * x.x() + 3.0 * x.y() + 5.0 * x.z());
+      beta[d](i, j, k) = apertures[d](i, j, k) * variation / (x.z() < 0.5 ? 1000.0 : 1.0);
+    }
+  });
+  PressureSolver solver(domain, volume, apertures, 1e-10, 1.0);
+  forEachCell(domain.owned(), [&](int i, int j, int k) {
+    const Vec3 x = grid.cellCentre(i, j, k);
+    b(i, j, k) =
+        solver.isFluid(i, j, k) ? std::cos(3.0 * x.x()) * std::sin(2.0 * x.y() + x.z()) : 0.0;
+  });
+  (void)solver.solve(beta, b, p);
+  std::vector<double> solution;
+  forEachCell(domain.owned(), [&](int i, int j, int k) { solution.push_back(p(i, j, k)); });
+  return solution;
+}
+
+TEST(PressureSolver, SolutionRepeatsBitwise) {
+  // The same problem solved anew gives the same bits on any rank count: no sum in the
+  // set-up or the solve may take its terms in the order messages arrive. At 20 cells
+  // across, 10-cell shares allow no third matrix-free level, so the assembled Galerkin
+  // multigrid serves (levels 20, 10, 5); on a 2 x 2 process grid some coarse cells have
+  // children on 3 and 4 ranks. PETSc's default triple product there ("scalable") added
+  // the other ranks' parts as their messages arrived: repeated 4-rank runs of the zero-g
+  // meniscus differed by 1 ulp in coarse entries and 1e-16 in the wall force
+  // (mpi_solver_repeat_4_ranks runs this test on 4 ranks).
+  constexpr int repeats = 10;
+  const std::vector<double> first = openBoxSolution(20);
+  int differing = 0;
+  for (int r = 1; r < repeats; ++r) differing += openBoxSolution(20) != first ? 1 : 0;
+  int anyRank = 0;
+  MPI_Allreduce(&differing, &anyRank, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+  EXPECT_EQ(anyRank, 0) << "repeats differing from the first";
 }
 
 /// sphereSolve(n) with -pressure_pc_type `type` (the option removed afterwards).
