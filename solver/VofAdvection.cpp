@@ -10,15 +10,16 @@ void VofAdvection::advance(FlowFields& f, double dt, long step) {
   const IndexBox& owned = domain_.owned();
   const double h = domain_.grid().h;
   plic::fillCcFlag(f.c.view(), cc_.view(), owned);
-  const int first = static_cast<int>(step % 3);
-  for (int s = 0; s < 3; ++s) {
-    const int axis = (first + s) % 3;
+  constexpr int sweeps = 3;  // one per axis, the first axis turning with the step
+  const int first = static_cast<int>(step % sweeps);
+  for (int s = 0; s < sweeps; ++s) {
+    const int axis = (first + s) % sweeps;
     const auto a = static_cast<std::size_t>(axis);
     plic::advectSweep(f.c.view(), cc_.view(), f.u[a].view(), f.aperture[a].view(), f.volume.view(),
                       axis, dt, h, owned);
     // The next sweep reads the ghosts; after the last, the compression and the clipping
     // read and write owned cells alone, and the exchange below follows them.
-    if (s < 2) f.c.updateGhosts();
+    if (s + 1 < sweeps) f.c.updateGhosts();
   }
   const double courant = dt / h;
   forEachCell(owned, [&](int i, int j, int k) {
