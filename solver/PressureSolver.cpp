@@ -270,7 +270,7 @@ void PressureSolver::setMultigridDefaults() {
   // smoother on any decomposition.
   PC pc = nullptr;
   SLOSH6_PETSC(KSPGetPC(ksp_.get(), &pc));
-  setCycleIndices(pc);
+  setCycleTypes(pc);
   defaultOption("-pressure_mg_levels_pc_type", "jacobi");
   defaultOption("-pressure_mg_levels_ksp_max_it", "2");
   readCorrectionScale();
@@ -296,7 +296,7 @@ void PressureSolver::setMultigridDefaults() {
   defaultOption("-pressure_mg_coarse_redundant_pc_factor_shift_type", "nonzero");
 }
 
-void PressureSolver::setCycleIndices(PC pc) const {
+void PressureSolver::setCycleTypes(PC pc) const {
   // W-cycles, and a single recursion below the levels of fewer than the set number of
   // cells (every level halves the grid along each axis).
   SLOSH6_PETSC(PCMGSetCycleType(pc, PC_MG_CYCLE_W));

@@ -106,7 +106,7 @@ class PressureSolver {
   void setupStencilMultigrid(PC pc);
   void setMultigridDefaults();
   /// W-cycles, V below the small levels (-pressure_mg_w_cycle_min_cells).
-  void setCycleIndices(PC pc) const;
+  void setCycleTypes(PC pc) const;
   void fillFineStencil(const std::array<GhostedField, 3>& beta);
   void coarsenStencils();
   void attachCoarseNullSpace();

@@ -19,12 +19,18 @@ double label(int i, int j, int k) {
   return i + 100.0 * j + 10000.0 * k;
 }
 
-void expectEveryGhostFromItsCell(const std::array<int, 3>& n, int unsplitAxis, int cutAxis) {
+/// A grid of n cells (the cell size does not matter to the exchange).
+UniformGrid gridOf(const std::array<int, 3>& n) {
   UniformGrid grid;
   grid.n = n;
   grid.h = 0.1;
-  constexpr int ghostWidth = 3;
-  const TankDomain domain(MPI_COMM_WORLD, grid, ghostWidth, unsplitAxis);
+  return grid;
+}
+
+constexpr int ghostWidth = 3;  // any width the shares hold
+
+void expectEveryGhostFromItsCell(const std::array<int, 3>& n, int unsplitAxis, int cutAxis) {
+  const TankDomain domain(MPI_COMM_WORLD, gridOf(n), ghostWidth, unsplitAxis);
   if (domain.size() == 2) {
     EXPECT_EQ(domain.ranksPerAxis()[static_cast<std::size_t>(cutAxis)], 2);
   }
@@ -49,10 +55,7 @@ int sourceCell(int i, int cells, OuterFill rule) {
 TEST(GhostExchange, FieldsTogetherHoldTheirCellsByTheirRules) {
   // Three fields in one call, each labelled apart and with another outer rule: the
   // exchanges in flight together must not mix their arrays.
-  UniformGrid grid;
-  grid.n = {16, 8, 8};
-  grid.h = 0.1;
-  constexpr int ghostWidth = 3;
+  const UniformGrid grid = gridOf({16, 8, 8});
   const TankDomain domain(MPI_COMM_WORLD, grid, ghostWidth, 1);
   constexpr std::array<OuterFill, 3> rules{OuterFill::Nearest, OuterFill::Mirror, OuterFill::Zero};
   constexpr double apart = 1e6;  // labels of field f: label + f * apart, all distinct
@@ -82,10 +85,9 @@ TEST(GhostExchange, FieldsTogetherHoldTheirCellsByTheirRules) {
 }
 
 TEST(GhostExchange, FieldsOfDifferentDomainsAreRefused) {
-  UniformGrid grid;
-  grid.n = {16, 8, 8};
-  grid.h = 0.1;
-  const TankDomain first(MPI_COMM_WORLD, grid, 3), second(MPI_COMM_WORLD, grid, 3);
+  const UniformGrid grid = gridOf({16, 8, 8});
+  const TankDomain first(MPI_COMM_WORLD, grid, ghostWidth),
+      second(MPI_COMM_WORLD, grid, ghostWidth);
   std::array<GhostedField, 2> fields{GhostedField(first), GhostedField(second)};
   EXPECT_THROW(GhostedField::updateGhosts(fields), std::invalid_argument);
 }
